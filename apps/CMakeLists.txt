@@ -1,0 +1,2 @@
+add_subdirectory(lsm-eval)
+add_subdirectory(lsm-sim)

@@ -1,0 +1,29 @@
+// lsm-sim: scene file -> simulated stereo + laser + odometry rawlog and ground truth.
+#include <mrpt/3rdparty/tclap/CmdLine.h>
+#include <mrpt/core/exceptions.h>
+
+#include <iostream>
+
+#include "lsm/registerAllClasses.h"
+#include "lsm/sim/SimApp.h"
+
+int main(int argc, char** argv)
+{
+	try
+	{
+		lsm::registerAllClasses();
+		TCLAP::CmdLine cmd("lsm-sim: renders a scene into an MRPT rawlog (STEREO, LIDAR, ODOMETRY) plus ground truth", ' ', "0.1");
+		TCLAP::ValueArg<std::string> scene("s", "scene", "scene YAML file (see config/scenes/README.md)", true, "", "FILE", cmd);
+		TCLAP::ValueArg<std::string> config("c", "config", "sensor parameters (.ini)", false, LSM_DEFAULT_SIM_INI, "FILE", cmd);
+		TCLAP::ValueArg<std::string> out("o", "out", "output folder", true, "", "DIR", cmd);
+		TCLAP::ValueArg<int> frames("n", "frames", "stop after N stereo frames (0 = whole route)", false, 0, "N", cmd);
+		TCLAP::SwitchArg quiet("q", "quiet", "no progress output", cmd);
+		cmd.parse(argc, argv);
+		return lsm::sim::runSimApp({scene.getValue(), config.getValue(), out.getValue(), frames.getValue(), quiet.getValue()}, std::cout);
+	}
+	catch (const std::exception& e)
+	{
+		std::cerr << "lsm-sim: error: " << mrpt::exception_to_str(e) << std::endl;
+		return 1;
+	}
+}

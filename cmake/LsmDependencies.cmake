@@ -1,0 +1,21 @@
+# Third-party packages (all Debian 12; scripts/setup.sh installs them).
+find_package(mrpt-obs REQUIRED)
+find_package(mrpt-maps REQUIRED)
+find_package(mrpt-containers REQUIRED)
+find_package(mrpt-config REQUIRED)
+find_package(mrpt-img REQUIRED)
+find_package(mrpt-io REQUIRED)
+find_package(mrpt-serialization REQUIRED)
+find_package(mrpt-poses REQUIRED)
+find_package(mrpt-system REQUIRED)
+find_package(mrpt-random REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(nlohmann_json REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+
+# TCLAP ships with MRPT as a header-only 3rd-party library.
+set(LSM_TCLAP_INCLUDE_DIR /usr/include/mrpt/tclap/include)
+add_library(lsm_tclap INTERFACE)
+target_include_directories(lsm_tclap SYSTEM INTERFACE ${LSM_TCLAP_INCLUDE_DIR})
+add_library(lsm::tclap ALIAS lsm_tclap)

@@ -1,0 +1,18 @@
+#pragma once
+/** @file registerAllClasses.h
+ * lsm::registerAllClasses(): every app and test main calls it first, so the MRPT class registry
+ * holds every lsm class even when the linker would otherwise drop a library (DESIGN §6).
+ */
+#include "lsm/core/register.h"
+#include "lsm/eval/register.h"
+#include "lsm/sim/register.h"
+
+namespace lsm
+{
+inline void registerAllClasses()
+{
+	registerAllClasses_lsm_core();
+	registerAllClasses_lsm_sim();
+	registerAllClasses_lsm_eval();
+}
+}  // namespace lsm

@@ -1,0 +1,22 @@
+#pragma once
+/** @file FileUtils.h  Small file helpers: atomic writes, folder creation. */
+#include <functional>
+#include <string>
+
+namespace lsm
+{
+/** Calls `writer(tmp_path)` then renames tmp_path to `path`; on any exception the temporary file
+ * is removed and the exception is rethrown, so `path` is either complete or untouched. */
+void writeFileAtomically(const std::string& path, const std::function<void(const std::string&)>& writer);
+
+/** Writes a text file atomically. */
+void writeTextFileAtomically(const std::string& path, const std::string& text);
+
+/** Creates `dir` and its parents; throws std::runtime_error naming the folder if it cannot be
+ * created or is not writable. */
+void ensureWritableDirectory(const std::string& dir);
+
+/** Reads a whole text file; throws naming the file. */
+std::string readTextFile(const std::string& path);
+
+}  // namespace lsm

@@ -1,0 +1,48 @@
+#pragma once
+/** @file Params.h
+ * Parameter helpers for the nested `Parameters : mrpt::config::CLoadableOptions` of every lsm
+ * algorithm: range checks and unknown-key detection, each error naming section and key.
+ * Never replace a bad value by a default: throw.
+ */
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace mrpt::config
+{
+class CConfigFileBase;
+}
+
+namespace lsm
+{
+/** Thrown for configuration errors; what() names the section and key. */
+struct ConfigError : std::runtime_error
+{
+	using std::runtime_error::runtime_error;
+};
+
+[[noreturn]] void throwConfigError(const std::string& section, const std::string& key, const std::string& msg);
+
+/** Throws unless lo <= value <= hi. */
+void requireInRange(const std::string& section, const std::string& key, double value, double lo, double hi);
+/** Throws unless value > 0. */
+void requirePositive(const std::string& section, const std::string& key, double value);
+
+/** Throws naming the first key of `section` in `cfg` that is not in `known` (typos in .ini files). */
+void requireKnownKeys(const mrpt::config::CConfigFileBase& cfg, const std::string& section, const std::vector<std::string>& known);
+
+}  // namespace lsm
+
+namespace lsm
+{
+/** @name Validated loading: the key keeps its current value if absent; a value that does not parse
+ * completely as the variable's type throws ConfigError naming section and key. @{ */
+void loadValue(const mrpt::config::CConfigFileBase& cfg, const std::string& section, const std::string& key, double& var);
+void loadValue(const mrpt::config::CConfigFileBase& cfg, const std::string& section, const std::string& key, int& var);
+void loadValue(const mrpt::config::CConfigFileBase& cfg, const std::string& section, const std::string& key, bool& var);
+void loadValue(const mrpt::config::CConfigFileBase& cfg, const std::string& section, const std::string& key, std::string& var);
+/** @} */
+}  // namespace lsm
+
+/** Loads member `var` from key "var" of `section` in `cfg` (both in scope). */
+#define LSM_LOAD_PARAM(var) ::lsm::loadValue(cfg, section, #var, var)

@@ -1,0 +1,64 @@
+#include "lsm/core/FileUtils.h"
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace fs = std::filesystem;
+
+namespace lsm
+{
+void writeFileAtomically(const std::string& path, const std::function<void(const std::string&)>& writer)
+{
+	const fs::path p(path);
+	// Keep the extension: writers such as cv::imwrite choose the format from it.
+	const std::string tmp = (p.parent_path() / ("." + p.stem().string() + ".tmp" + std::to_string(::getpid()) +
+												   p.extension().string()))
+								.string();
+	try
+	{
+		writer(tmp);
+		std::error_code ec;
+		fs::rename(tmp, path, ec);
+		if (ec) throw std::runtime_error("cannot rename '" + tmp + "' to '" + path + "': " + ec.message());
+	}
+	catch (...)
+	{
+		std::error_code ec;
+		fs::remove(tmp, ec);
+		throw;
+	}
+}
+
+void writeTextFileAtomically(const std::string& path, const std::string& text)
+{
+	writeFileAtomically(path, [&](const std::string& tmp) {
+		std::ofstream f(tmp);
+		if (!f) throw std::runtime_error("cannot open '" + path + "' for writing");
+		f << text;
+		f.close();
+		if (!f) throw std::runtime_error("error writing '" + path + "'");
+	});
+}
+
+void ensureWritableDirectory(const std::string& dir)
+{
+	std::error_code ec;
+	fs::create_directories(dir, ec);
+	if (ec || !fs::is_directory(dir))
+		throw std::runtime_error("cannot create output folder '" + dir + "'" + (ec ? ": " + ec.message() : ""));
+	if (::access(dir.c_str(), W_OK) != 0) throw std::runtime_error("output folder '" + dir + "' is not writable");
+}
+
+std::string readTextFile(const std::string& path)
+{
+	std::ifstream f(path);
+	if (!f) throw std::runtime_error("cannot open '" + path + "'");
+	std::stringstream ss;
+	ss << f.rdbuf();
+	return ss.str();
+}
+}  // namespace lsm

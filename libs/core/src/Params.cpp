@@ -1,0 +1,96 @@
+#include "lsm/core/Params.h"
+
+#include <mrpt/config/CConfigFileBase.h>
+
+#include <algorithm>
+#include <sstream>
+
+namespace lsm
+{
+void throwConfigError(const std::string& section, const std::string& key, const std::string& msg)
+{
+	throw ConfigError("config [" + section + "] " + key + ": " + msg);
+}
+
+void requireInRange(const std::string& section, const std::string& key, double value, double lo, double hi)
+{
+	if (!(value >= lo && value <= hi))
+	{
+		std::ostringstream s;
+		s << "value " << value << " is outside the valid range [" << lo << ", " << hi << "]";
+		throwConfigError(section, key, s.str());
+	}
+}
+
+void requirePositive(const std::string& section, const std::string& key, double value)
+{
+	if (!(value > 0))
+	{
+		std::ostringstream s;
+		s << "value " << value << " must be > 0";
+		throwConfigError(section, key, s.str());
+	}
+}
+
+void requireKnownKeys(const mrpt::config::CConfigFileBase& cfg, const std::string& section, const std::vector<std::string>& known)
+{
+	std::vector<std::string> keys;
+	cfg.getAllKeys(section, keys);
+	for (const auto& k : keys)
+		if (std::find(known.begin(), known.end(), k) == known.end()) throwConfigError(section, k, "unknown key");
+}
+}  // namespace lsm
+
+namespace lsm
+{
+namespace
+{
+bool rawValue(const mrpt::config::CConfigFileBase& cfg, const std::string& section, const std::string& key, std::string& out)
+{
+	if (!cfg.keyExists(section, key)) return false;
+	out = cfg.read_string(section, key, "", false);
+	const auto b = out.find_first_not_of(" \t"), e = out.find_last_not_of(" \t");
+	out = b == std::string::npos ? std::string() : out.substr(b, e - b + 1);
+	return true;
+}
+}  // namespace
+
+void loadValue(const mrpt::config::CConfigFileBase& cfg, const std::string& section, const std::string& key, double& var)
+{
+	std::string s;
+	if (!rawValue(cfg, section, key, s)) return;
+	size_t used = 0;
+	try
+	{
+		var = std::stod(s, &used);
+	}
+	catch (const std::exception&)
+	{
+		used = 0;
+	}
+	if (s.empty() || used != s.size()) throwConfigError(section, key, "expected a number, found '" + s + "'");
+}
+
+void loadValue(const mrpt::config::CConfigFileBase& cfg, const std::string& section, const std::string& key, int& var)
+{
+	double d = var;
+	loadValue(cfg, section, key, d);
+	if (d != static_cast<double>(static_cast<int>(d))) throwConfigError(section, key, "expected a whole number");
+	var = static_cast<int>(d);
+}
+
+void loadValue(const mrpt::config::CConfigFileBase& cfg, const std::string& section, const std::string& key, bool& var)
+{
+	std::string s;
+	if (!rawValue(cfg, section, key, s)) return;
+	if (s == "true" || s == "1" || s == "yes") var = true;
+	else if (s == "false" || s == "0" || s == "no") var = false;
+	else throwConfigError(section, key, "expected true or false, found '" + s + "'");
+}
+
+void loadValue(const mrpt::config::CConfigFileBase& cfg, const std::string& section, const std::string& key, std::string& var)
+{
+	std::string s;
+	if (rawValue(cfg, section, key, s)) var = s;
+}
+}  // namespace lsm

@@ -1,0 +1,6 @@
+#include "lsm/core/register.h"
+
+namespace lsm
+{
+void registerAllClasses_lsm_core() {}
+}  // namespace lsm

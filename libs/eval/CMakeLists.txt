@@ -1,0 +1,15 @@
+lsm_add_library(eval
+  SOURCES
+    src/register.cpp
+    src/CellConfusion.cpp
+    src/CellMetrics.cpp
+    src/PaperStyleMetrics.cpp
+    src/CellEvaluation.cpp
+    src/CellReport.cpp
+    src/CellReport_text.cpp
+    src/CellReport_json.cpp
+    src/CellsCommand.cpp
+    src/EvalApp.cpp
+  PUBLIC_DEPS lsm::core
+  PRIVATE_DEPS nlohmann_json::nlohmann_json lsm::tclap)
+target_compile_definitions(lsm_eval PRIVATE LSM_VERSION="${PROJECT_VERSION}")

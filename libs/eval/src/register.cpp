@@ -1,0 +1,6 @@
+#include "lsm/eval/register.h"
+
+namespace lsm
+{
+void registerAllClasses_lsm_eval() {}
+}  // namespace lsm
