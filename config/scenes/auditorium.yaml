@@ -10,8 +10,8 @@ light: {azimuth_deg: 10, elevation_deg: 80, ambient: 0.6}
 exposure: {amplitude: 0.04, period_s: 6}
 route:
   waypoints: [[0, -1], [5.8, -1], [5.8, 0.8], [8.6, 0.8]]
-  speed_mps: 0.45
-  turn_rate_dps: 30
+  speed_mps: 0.5
+  turn_rate_dps: 45
 textures:
   floor: {type: tiles, color: [176, 170, 160], contrast: 0.6, scale_m: 0.5}
   carpet: {type: concrete, color: [120, 70, 65], contrast: 0.7}

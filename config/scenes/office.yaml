@@ -9,7 +9,8 @@ light: {azimuth_deg: 70, elevation_deg: 70, ambient: 0.6}
 exposure: {amplitude: 0.05, period_s: 6}
 route:
   waypoints: [[0, 0], [3.6, 0], [3.6, 3.0], [9.0, 3.0]]
-  speed_mps: 0.45
+  speed_mps: 0.55
+  turn_rate_dps: 45
 textures:
   floor: {type: wood, color: [150, 112, 75], contrast: 0.8, scale_m: 0.15}
   paint: {type: wall, color: [215, 212, 200]}

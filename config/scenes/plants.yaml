@@ -8,7 +8,8 @@ light: {azimuth_deg: 120, elevation_deg: 50, ambient: 0.45}
 exposure: {amplitude: 0.07, period_s: 7}
 route:
   waypoints: [[0, 0], [4.5, 0], [4.5, -2.2], [10, -2.2]]
-  speed_mps: 0.5
+  speed_mps: 0.6
+  turn_rate_dps: 45
 textures:
   pave: {type: tiles, color: [168, 160, 150], contrast: 0.7, scale_m: 0.3}
 objects:
