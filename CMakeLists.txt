@@ -24,6 +24,10 @@ include(cmake/LsmDependencies.cmake)
 add_subdirectory(libs)
 add_subdirectory(apps)
 
+if(LSM_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+
 if(LSM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

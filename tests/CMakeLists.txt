@@ -1,4 +1,6 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+add_subdirectory(core)
+add_subdirectory(sim)
 add_subdirectory(eval)

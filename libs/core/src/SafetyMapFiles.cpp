@@ -181,7 +181,7 @@ SafetyMapData readSafetyMap(const std::string& dir)
 	return m;
 }
 
-void writeSafetyMapPng(const std::string& path, const SafetyMapData& m)
+void writeSafetyMapPng(const std::string& path, const SafetyMapData& m, const std::vector<std::pair<double, double>>& path_xy)
 {
 	const auto& g = m.geom;
 	cv::Mat img(g.height, g.width, CV_8UC3);
@@ -199,6 +199,11 @@ void writeSafetyMapPng(const std::string& path, const SafetyMapData& m)
 			}
 			img.at<cv::Vec3b>(g.height - 1 - iy, ix) = cv::Vec3b(c.b, c.g, c.r);
 		}
+	std::vector<cv::Point> pts;
+	for (const auto& [x, y] : path_xy)
+		pts.emplace_back(static_cast<int>(std::floor((x - g.origin_x_m) / g.resolution_m)),
+						 g.height - 1 - static_cast<int>(std::floor((y - g.origin_y_m) / g.resolution_m)));
+	if (pts.size() > 1) cv::polylines(img, pts, false, cv::Scalar(0, 0, 255), 1, cv::LINE_8);
 	writePng(path, img);
 }
 }  // namespace lsm

@@ -1,7 +1,13 @@
 #include "lsm/core/YamlHelpers.h"
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <cstdio>
+#include <regex>
 #include <stdexcept>
+
+#include "lsm/core/FileUtils.h"
 
 namespace lsm
 {
@@ -12,17 +18,67 @@ YamlNode::YamlNode(const yaml& node, std::string file, std::string path)
 {
 }
 
-YamlNode YamlNode::loadFile(const std::string& file)
+namespace
 {
-	yaml y;
+/** Parses `text` into `y` and returns what the parser printed on stderr. MRPT 2.5.8's yaml
+ * (libfyaml) reports many syntax errors, e.g. an unclosed '{', only there and returns the
+ * document parsed so far, so the diagnostics are the only sign of the error. */
+std::string parseCapturingStderr(const std::string& text, yaml& y)
+{
+	std::fflush(stderr);
+	std::FILE* tmp = std::tmpfile();
+	const int saved = tmp ? ::dup(STDERR_FILENO) : -1;
+	if (saved < 0 || ::dup2(::fileno(tmp), STDERR_FILENO) < 0)
+	{
+		if (tmp) std::fclose(tmp);
+		if (saved >= 0) ::close(saved);
+		y.loadFromText(text);
+		return {};
+	}
+	auto restoreAndRead = [&] {
+		std::fflush(stderr);
+		::dup2(saved, STDERR_FILENO);
+		::close(saved);
+		std::string out;
+		std::rewind(tmp);
+		for (int c; (c = std::fgetc(tmp)) != EOF;) out += static_cast<char>(c);
+		std::fclose(tmp);
+		return out;
+	};
 	try
 	{
-		y.loadFromFile(file);
+		y.loadFromText(text);
+	}
+	catch (...)
+	{
+		const std::string out = restoreAndRead();
+		if (out.find("error:") != std::string::npos) return out;	// the parser's own message is clearer
+		throw;
+	}
+	return restoreAndRead();
+}
+}  // namespace
+
+YamlNode YamlNode::loadFile(const std::string& file)
+{
+	const std::string text = readTextFile(file);
+	yaml y;
+	std::string diag;
+	try
+	{
+		diag = parseCapturingStderr(text, y);
 	}
 	catch (const std::exception& e)
 	{
 		throw std::runtime_error("cannot parse YAML file '" + file + "': " + e.what());
 	}
+	if (diag.find("error:") != std::string::npos)
+	{
+		// "<memory-@0x..-0x..>:3:3: error: ..." -> "file:3:3: error: ..." (first line only).
+		const std::string first = diag.substr(0, diag.find('\n'));
+		throw std::runtime_error("cannot parse YAML file '" + file + "': " + std::regex_replace(first, std::regex("<memory-@[^>]*>"), file));
+	}
+	if (!diag.empty()) std::fputs(diag.c_str(), stderr);  // warnings: pass them on
 	if (!y.isMap()) throw std::runtime_error("YAML file '" + file + "': the top level must be a map of keys");
 	return YamlNode(y, file, "");
 }
@@ -64,7 +120,7 @@ double toDouble(const yaml& v, const YamlNode& n, const std::string& key)
 		if (used != s.size()) n.fail(key, "expected a number, found '" + s + "'");
 		return d;
 	}
-	catch (const std::invalid_argument&)
+	catch (const std::logic_error&)  // std::stod: invalid_argument or out_of_range ("1e999")
 	{
 		n.fail(key, "expected a number, found '" + v.as<std::string>() + "'");
 	}

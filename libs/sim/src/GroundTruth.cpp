@@ -81,10 +81,13 @@ void GroundTruthBuilder::computeLabels(const mrpt::poses::CPose2D& start)
 	const auto sc = g.cellOf(start.x(), start.y());
 	if (!sc) throw std::runtime_error("the robot's start (" + std::to_string(start.x()) + ", " + std::to_string(start.y()) + ") is outside the scene extent");
 	const size_t s0 = g.linear(sc->ix, sc->iy);
+	// The robot stands at z = 0: its support is the highest surface not above z = max_step_m
+	// (intervals are sorted and disjoint). Matter higher up, e.g. a table top, is overhead.
 	int k0 = -1;
 	for (size_t k = 0; k < cols[s0].size(); ++k)
-		if (traversable(s0, k) && (k0 < 0 || std::abs(cols[s0][k].z_hi) < std::abs(cols[s0][k0].z_hi))) k0 = static_cast<int>(k);
-	if (k0 < 0) throw std::runtime_error("the robot's start is not on traversable ground (check the scene's objects there)");
+		if (cols[s0][k].z_hi <= p_.max_step_m + 1e-9) k0 = static_cast<int>(k);
+	if (k0 < 0 || !traversable(s0, k0))
+		throw std::runtime_error("the robot's start is not on traversable ground (check the scene's objects there)");
 	std::deque<std::pair<int, int>> q;
 	reach[s0] = static_cast<float>(cols[s0][k0].z_hi);
 	q.emplace_back(sc->ix, sc->iy);

@@ -84,9 +84,11 @@ bool SceneIndex::cast(const Eigen::Vector3d& o, const Eigen::Vector3d& dir, doub
 	const double dty = std::abs(dir.y()) > 1e-15 ? cell_m_ / std::abs(dir.y()) : inf;
 	double tnx = std::abs(dir.x()) > 1e-15 ? (x0_ + (ix + (sx > 0)) * cell_m_ - o.x()) / dir.x() : inf;
 	double tny = std::abs(dir.y()) > 1e-15 ? (y0_ + (iy + (sy > 0)) * cell_m_ - o.y()) / dir.y() : inf;
-	std::array<int, 16> tested{};
-	tested.fill(-1);
-	size_t ring = 0;
+	// Mailboxing: a solid spanning several cells is tested once per ray (per-thread stamps).
+	thread_local std::vector<uint32_t> tested;
+	thread_local uint32_t ray_id = 0;
+	if (tested.size() < scene_.solids.size()) tested.assign(scene_.solids.size(), 0), ray_id = 0;
+	if (++ray_id == 0) std::fill(tested.begin(), tested.end(), 0), ray_id = 1;
 	double best = t_max;
 	hit.solid = -1;
 	RayHit rh;
@@ -94,8 +96,8 @@ bool SceneIndex::cast(const Eigen::Vector3d& o, const Eigen::Vector3d& dir, doub
 	{
 		for (int id : cells_[static_cast<size_t>(iy) * nx_ + ix])
 		{
-			if (std::find(tested.begin(), tested.end(), id) != tested.end()) continue;
-			tested[ring++ & 15] = id;
+			if (tested[id] == ray_id) continue;
+			tested[id] = ray_id;
 			if (scene_.solids[id].intersect(o, dir, 0.0, best, rh)) best = rh.t, hit.t = rh.t, hit.plane = rh.plane, hit.solid = id;
 		}
 		const double t_exit = std::min(tnx, tny);

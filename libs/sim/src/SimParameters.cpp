@@ -1,6 +1,7 @@
 #include "lsm/sim/SimParameters.h"
 
 #include <mrpt/config/CConfigFileBase.h>
+#include <mrpt/core/format.h>
 
 #include <algorithm>
 #include <cmath>
@@ -180,7 +181,8 @@ void SimParameters::save(mrpt::config::CConfigFileBase& cfg) const
 	laser.saveToConfigFile(cfg, "laser");
 	odometry.saveToConfigFile(cfg, "odometry");
 	ground_truth.saveToConfigFile(cfg, "ground_truth");
-	cfg.write("simulation", "start_time", start_time);
+	// As text with microseconds: CConfigFileBase::write(double) keeps 7 digits (1.767226e+09).
+	cfg.write("simulation", "start_time", mrpt::format("%.6f", start_time));
 	cfg.write("simulation", "max_frames", max_frames);
 }
 }  // namespace lsm::sim

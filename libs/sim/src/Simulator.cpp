@@ -45,8 +45,11 @@ SimParameters loadSimParameters(const std::string& ini_file)
 Simulator::Simulator(const Scene& scene, const SimParameters& params) : scene_(scene), p_(params)
 {
 	if (scene.sensor_overrides.empty()) return;
-	mrpt::config::CConfigFileMemory cfg;
-	p_.save(cfg);
+	mrpt::config::CConfigFileMemory saved;
+	p_.save(saved);
+	// Re-parse the saved text: in memory, MRPT keeps the padded names written by
+	// MRPT_SAVE_CONFIG_VAR_COMMENT ("width      ") as the keys; only the text form trims them.
+	mrpt::config::CConfigFileMemory cfg(saved.getContent());
 	for (const auto& [sec, kv] : scene.sensor_overrides)
 		for (const auto& [k, v] : kv) cfg.write(sec, k, v);
 	try

@@ -15,6 +15,7 @@
  */
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "lsm/core/GridGeometry.h"
@@ -48,7 +49,8 @@ void writeSafetyMap(const std::string& dir, const SafetyMapData& m);
  * missing file, a bad key, a size mismatch or a pixel value that is not a label code. */
 SafetyMapData readSafetyMap(const std::string& dir);
 
-/** Colour rendering for people (safety_map.png): Fig. 5 colours, GROUND tinted by slope. */
-void writeSafetyMapPng(const std::string& path, const SafetyMapData& m);
+/** Colour rendering for people (safety_map.png): Fig. 5 colours, GROUND tinted by slope, and the
+ * robot path (map-frame x, y points) drawn in red when given. */
+void writeSafetyMapPng(const std::string& path, const SafetyMapData& m, const std::vector<std::pair<double, double>>& path_xy = {});
 
 }  // namespace lsm

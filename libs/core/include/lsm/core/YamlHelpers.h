@@ -16,7 +16,9 @@ class YamlNode
    public:
 	YamlNode(const mrpt::containers::yaml& node, std::string file, std::string path);
 
-	/** Loads a whole file; throws naming the file on a parse error. */
+	/** Loads a whole file; throws naming the file (and the line of a syntax error) on a parse
+	 * error. Redirects stderr while parsing (to catch the parser's diagnostics): do not call while
+	 * other threads write to stderr. */
 	static YamlNode loadFile(const std::string& file);
 
 	bool has(const std::string& key) const;

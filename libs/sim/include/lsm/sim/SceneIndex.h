@@ -24,7 +24,7 @@ class SceneIndex
 {
    public:
 	/** The scene must outlive the index. */
-	explicit SceneIndex(const Scene& scene, double cell_m = 0.5);
+	explicit SceneIndex(const Scene& scene, double cell_m = 1.0);
 
 	/** Nearest hit of the ray o + t*dir (dir unit) with 0 < t < t_max. */
 	bool cast(const Eigen::Vector3d& o, const Eigen::Vector3d& dir, double t_max, SurfaceHit& hit) const;

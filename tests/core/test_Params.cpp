@@ -1,0 +1,92 @@
+// Params.h: validated loading rejects what does not parse, naming section and key.
+#include <gtest/gtest.h>
+#include <mrpt/config/CConfigFileMemory.h>
+
+#include <string>
+
+#include "lsm/core/Params.h"
+
+namespace lsm
+{
+namespace
+{
+/** The message of the ConfigError `fn` throws ("" if it does not throw). */
+template <typename F>
+std::string configErrorOf(F&& fn)
+{
+	try
+	{
+		fn();
+	}
+	catch (const ConfigError& e)
+	{
+		return e.what();
+	}
+	return "";
+}
+bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+}  // namespace
+
+TEST(Params, LoadValueParsesValidValues)
+{
+	const mrpt::config::CConfigFileMemory cfg(std::string("[sec]\nd = -2.5e-3\ni = 42\nb1 = true\nb0 = no\ns =  hello world \n"));
+	double d = 1;
+	int i = 1;
+	bool b1 = false, b0 = true;
+	std::string s;
+	loadValue(cfg, "sec", "d", d);
+	loadValue(cfg, "sec", "i", i);
+	loadValue(cfg, "sec", "b1", b1);
+	loadValue(cfg, "sec", "b0", b0);
+	loadValue(cfg, "sec", "s", s);
+	EXPECT_DOUBLE_EQ(d, -2.5e-3);
+	EXPECT_EQ(i, 42);
+	EXPECT_TRUE(b1);
+	EXPECT_FALSE(b0);
+	EXPECT_EQ(s, "hello world");
+	// An absent key keeps the current value.
+	double keep = 7.25;
+	loadValue(cfg, "sec", "absent", keep);
+	EXPECT_DOUBLE_EQ(keep, 7.25);
+}
+
+TEST(Params, LoadValueRejectsTextForADoubleNamingSectionAndKey)
+{
+	const mrpt::config::CConfigFileMemory cfg(std::string("[stereo]\nbaseline_m = abc\nhfov_deg = 60deg\nempty =\n"));
+	double v = 0;
+	const std::string msg = configErrorOf([&] { loadValue(cfg, "stereo", "baseline_m", v); });
+	EXPECT_TRUE(contains(msg, "[stereo]")) << msg;
+	EXPECT_TRUE(contains(msg, "baseline_m")) << msg;
+	EXPECT_TRUE(contains(msg, "abc")) << msg;
+	// Trailing garbage and an empty value are errors too, not a partial parse.
+	EXPECT_TRUE(contains(configErrorOf([&] { loadValue(cfg, "stereo", "hfov_deg", v); }), "hfov_deg"));
+	EXPECT_TRUE(contains(configErrorOf([&] { loadValue(cfg, "stereo", "empty", v); }), "empty"));
+}
+
+TEST(Params, LoadValueRejectsBadIntsAndBools)
+{
+	const mrpt::config::CConfigFileMemory cfg(std::string("[s]\nn = 2.5\nflag = maybe\n"));
+	int n = 0;
+	bool flag = false;
+	EXPECT_TRUE(contains(configErrorOf([&] { loadValue(cfg, "s", "n", n); }), "[s] n"));
+	EXPECT_TRUE(contains(configErrorOf([&] { loadValue(cfg, "s", "flag", flag); }), "maybe"));
+}
+
+TEST(Params, RequireKnownKeysNamesTheUnknownKey)
+{
+	const mrpt::config::CConfigFileMemory cfg(std::string("[laser]\nrate_hz = 10\nmax_rnage_m = 30\n"));
+	const std::string msg = configErrorOf([&] { requireKnownKeys(cfg, "laser", {"rate_hz", "max_range_m"}); });
+	EXPECT_TRUE(contains(msg, "[laser]")) << msg;
+	EXPECT_TRUE(contains(msg, "max_rnage_m")) << msg;
+	EXPECT_EQ(configErrorOf([&] { requireKnownKeys(cfg, "laser", {"rate_hz", "max_rnage_m"}); }), "");
+}
+
+TEST(Params, RangeChecksNameTheKey)
+{
+	EXPECT_EQ(configErrorOf([] { requireInRange("a", "k", 5.0, 0.0, 5.0); }), "");
+	EXPECT_TRUE(contains(configErrorOf([] { requireInRange("a", "k", 5.01, 0.0, 5.0); }), "[a] k"));
+	EXPECT_TRUE(contains(configErrorOf([] { requireInRange("a", "k", std::nan(""), 0.0, 5.0); }), "[a] k"));
+	EXPECT_TRUE(contains(configErrorOf([] { requirePositive("b", "size", 0.0); }), "[b] size"));
+	EXPECT_EQ(configErrorOf([] { requirePositive("b", "size", 1e-9); }), "");
+}
+}  // namespace lsm

@@ -1,0 +1,158 @@
+// CorrelationStereo on synthetic pairs with known disparity, run for both matchers through the
+// DisparityAlgorithm contract: constant shift, occlusion (left-right check), flat region (texture
+// filter), low texture (multi-scale fill), bad input.
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+
+#include "StereoTestData.h"
+#include "lsm/stereo/CorrelationStereo.h"
+
+namespace lsm::stereo
+{
+namespace
+{
+using testdata::roiStats;
+using Matcher = CorrelationStereo::Matcher;
+
+constexpr int kW = 400, kH = 300;
+
+/** A 40 px margin keeps the matcher's borders (block, left-edge columns) out of the statistics. */
+const cv::Rect kInterior(40, 40, kW - 80, kH - 80);
+
+class CorrelationStereoTest : public ::testing::TestWithParam<Matcher>
+{
+   protected:
+	static CorrelationStereo::Parameters baseParams()
+	{
+		CorrelationStereo::Parameters p;
+		p.num_disparities = 32;
+		p.bm_texture_threshold = 0;	 // the tests of lsm's own filters isolate them
+		return p;
+	}
+	cv::Mat run(const CorrelationStereo::Parameters& p, const cv::Mat& left, const cv::Mat& right) const
+	{
+		CorrelationStereo cs(GetParam(), p);
+		cv::Mat d;
+		cs.compute(testdata::bgr(left), testdata::bgr(right), d);
+		EXPECT_EQ(d.type(), CV_32FC1);
+		EXPECT_EQ(d.size(), left.size());
+		return d;
+	}
+};
+
+std::string matcherName(const ::testing::TestParamInfo<Matcher>& i) { return i.param == Matcher::BM ? "BM" : "SGBM"; }
+}  // namespace
+
+TEST_P(CorrelationStereoTest, ConstantShiftGivesThatDisparity)
+{
+	const cv::Mat scene = testdata::randomTexture(kW + 12, kH, 1.0, 40.0, 7);
+	const auto pair = testdata::shiftedPair(scene, kW, 12);
+	for (const std::string lr : {"none", "full"})
+	{
+		auto p = baseParams();
+		p.lr_check = lr;
+		const auto s = roiStats(run(p, pair.left, pair.right), kInterior, 12.0, 0.5);
+		EXPECT_NEAR(s.median, 12.0, 0.25) << lr;
+		EXPECT_GT(s.valid, 0.90) << lr;
+		EXPECT_GT(s.correct, 0.90) << lr;
+	}
+}
+
+TEST_P(CorrelationStereoTest, LeftColumnsAreMatchedUpToTheirColumn)
+{
+	// OpenCV leaves the first num_disparities columns invalid; lsm pads them: column c can hold
+	// any disparity <= c, so with d = 12 columns >= 12 + block are valid, columns < 12 are not.
+	const cv::Mat scene = testdata::randomTexture(kW + 12, kH, 1.0, 40.0, 8);
+	const auto pair = testdata::shiftedPair(scene, kW, 12);
+	const cv::Mat d = run(baseParams(), pair.left, pair.right);
+	const auto strip = roiStats(d, cv::Rect(20, 40, 20, kH - 80), 12.0, 0.5);
+	EXPECT_GT(strip.correct, 0.90);
+	const auto impossible = roiStats(d, cv::Rect(0, 40, 11, kH - 80), 12.0, 100.0);
+	EXPECT_LT(impossible.valid, 0.05);
+}
+
+TEST_P(CorrelationStereoTest, LeftRightCheckInvalidatesOccludedBand)
+{
+	// Background at d = 8, a square at d = 24: in the left image the 16 columns left of the square
+	// show background hidden from the right camera by the square.
+	const int dBg = 8, dFg = 24;
+	const cv::Rect square(200, 100, 100, 100);
+	const cv::Mat bg = testdata::randomTexture(kW + dBg, kH, 1.0, 40.0, 11), fg = testdata::randomTexture(kW + dFg, kH, 1.0, 40.0, 12);
+	auto pair = testdata::shiftedPair(bg, kW, dBg);
+	fg(square).copyTo(pair.left(square));
+	const cv::Rect squareInRight = square - cv::Point(dFg, 0);
+	fg(square).copyTo(pair.right(squareInRight));
+
+	const cv::Rect occluded(square.x - (dFg - dBg), square.y + 5, dFg - dBg, square.height - 10);
+	const cv::Rect squareInside(square.x + 10, square.y + 10, square.width - 20, square.height - 20);
+	auto p = baseParams();
+	p.lr_check = "none";
+	const auto without = roiStats(run(p, pair.left, pair.right), occluded, dBg, 1.0);
+	p.lr_check = "full";
+	const cv::Mat d = run(p, pair.left, pair.right);
+	const auto with = roiStats(d, occluded, dBg, 1.0);
+	EXPECT_GT(without.valid, 0.5) << "the matcher alone keeps most of the occluded band";
+	EXPECT_LT(with.valid, 0.15) << "the left-right check removes it";
+	EXPECT_GT(roiStats(d, squareInside, dFg, 0.5).correct, 0.9);
+	EXPECT_GT(roiStats(d, cv::Rect(40, 40, 100, kH - 80), dBg, 0.5).correct, 0.9);
+}
+
+TEST_P(CorrelationStereoTest, TextureFilterInvalidatesFlatRegion)
+{
+	cv::Mat scene = testdata::randomTexture(kW + 12, kH, 1.0, 40.0, 21);
+	const cv::Rect flat(150, 80, 120, 120);	 // in scene coordinates: left image columns 150..269
+	scene(flat).setTo(128);
+	const auto pair = testdata::shiftedPair(scene, kW, 12);
+	auto p = baseParams();
+	p.min_texture = 2.0;
+	const cv::Mat d = run(p, pair.left, pair.right);
+	const int margin = p.blockSize(GetParam()) / 2 + 1;
+	const cv::Rect flatInside(flat.x + margin, flat.y + margin, flat.width - 2 * margin, flat.height - 2 * margin);
+	EXPECT_EQ(roiStats(d, flatInside, 12.0).valid, 0.0);
+	EXPECT_GT(roiStats(d, cv::Rect(40, 40, 100, kH - 80), 12.0, 0.5).correct, 0.9) << "texture elsewhere is kept";
+}
+
+TEST_P(CorrelationStereoTest, MultiscaleFillsLowTextureHoles)
+{
+	// Smooth low-contrast texture: its gradient is below min_texture at full resolution and above
+	// it at half resolution (twice the gradient per pixel), so only the coarse level matches it.
+	const cv::Mat scene = testdata::randomTexture(kW + 12, kH, 3.0, 12.0, 31);
+	const auto pair = testdata::shiftedPair(scene, kW, 12);
+	auto p = baseParams();
+	p.min_texture = 1.2;
+	const cv::Mat single = run(p, pair.left, pair.right);
+	p.multiscale = true;
+	const cv::Mat multi = run(p, pair.left, pair.right);
+	const auto s1 = roiStats(single, kInterior, 12.0, 1.0), s2 = roiStats(multi, kInterior, 12.0, 1.0);
+	EXPECT_LT(s1.valid, 0.5);
+	EXPECT_GT(s2.valid, 0.9);
+	EXPECT_GT(s2.correct, 0.85);
+	// Pixels valid at full resolution are left as they are.
+	for (int r = 0; r < kH; ++r)
+		for (int c = 0; c < kW; ++c)
+			if (single.at<float>(r, c) >= 0) ASSERT_FLOAT_EQ(multi.at<float>(r, c), single.at<float>(r, c)) << r << "," << c;
+}
+
+TEST_P(CorrelationStereoTest, RejectsBadImages)
+{
+	CorrelationStereo cs(GetParam(), baseParams());
+	cv::Mat d;
+	const cv::Mat a(kH, kW, CV_8UC3, cv::Scalar::all(0)), small(kH / 2, kW / 2, CV_8UC3, cv::Scalar::all(0));
+	try
+	{
+		cs.compute(a, small, d);
+		FAIL() << "size mismatch accepted";
+	}
+	catch (const std::invalid_argument& e)
+	{
+		EXPECT_NE(std::string(e.what()).find("differ in size"), std::string::npos) << e.what();
+	}
+	EXPECT_THROW(cs.compute(cv::Mat(), a, d), std::invalid_argument);
+	EXPECT_THROW(cs.compute(cv::Mat(kH, kW, CV_16UC1), cv::Mat(kH, kW, CV_16UC1), d), std::invalid_argument);
+	EXPECT_THROW(cs.compute(cv::Mat(kH, 40, CV_8UC3), cv::Mat(kH, 40, CV_8UC3), d), std::invalid_argument);	// narrower than the range
+}
+
+INSTANTIATE_TEST_SUITE_P(Matchers, CorrelationStereoTest, ::testing::Values(Matcher::BM, Matcher::SGBM), matcherName);
+
+}  // namespace lsm::stereo
