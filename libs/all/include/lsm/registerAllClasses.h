@@ -5,6 +5,8 @@
  */
 #include "lsm/core/register.h"
 #include "lsm/eval/register.h"
+#include "lsm/maps/register.h"
+#include "lsm/safety/register.h"
 #include "lsm/sim/register.h"
 
 namespace lsm
@@ -14,5 +16,7 @@ inline void registerAllClasses()
 	registerAllClasses_lsm_core();
 	registerAllClasses_lsm_sim();
 	registerAllClasses_lsm_eval();
+	registerAllClasses_lsm_maps();
+	registerAllClasses_lsm_safety();
 }
 }  // namespace lsm

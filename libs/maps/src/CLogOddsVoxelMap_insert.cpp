@@ -1,0 +1,141 @@
+// CLogOddsVoxelMap: insertion by ray casting (3D DDA, Amanatides & Woo) and window scrolling.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "lsm/maps/CLogOddsVoxelMap.h"
+
+namespace lsm
+{
+namespace
+{
+/** Clips the segment from p towards the box [lo, hi] (all axes); returns the entry parameter in
+ * [0, 1] or a negative value if the segment misses the box. */
+double clipToBox(const double p[3], const double d[3], const double lo[3], const double hi[3])
+{
+	double t0 = 0, t1 = 1;
+	for (int a = 0; a < 3; ++a)
+	{
+		if (std::abs(d[a]) < 1e-12)
+		{
+			if (p[a] < lo[a] || p[a] > hi[a]) return -1;
+			continue;
+		}
+		double ta = (lo[a] - p[a]) / d[a], tb = (hi[a] - p[a]) / d[a];
+		if (ta > tb) std::swap(ta, tb);
+		t0 = std::max(t0, ta), t1 = std::min(t1, tb);
+		if (t0 > t1) return -1;
+	}
+	return t0;
+}
+}  // namespace
+
+void CLogOddsVoxelMap::castMisses(const mrpt::math::TPoint3D& from, int ex, int ey, int ez)
+{
+	const auto& g = geom_;
+	const double r = g.resolution_m;
+	const double end[3] = {g.centreX(ex), g.centreY(ey), g.centreZ(ez)};
+	double p[3] = {from.x, from.y, from.z};
+	const double d[3] = {end[0] - p[0], end[1] - p[1], end[2] - p[2]};
+	const double lo[3] = {g.x0, g.y0, g.z0}, hi[3] = {g.x0 + g.nx * r, g.y0 + g.ny * r, g.z0 + g.nz * r};
+	const double t0 = clipToBox(p, d, lo, hi);
+	if (t0 < 0) return;
+	for (int a = 0; a < 3; ++a) p[a] += d[a] * t0;
+	const int n[3] = {g.nx, g.ny, g.nz};
+	int idx[3], step[3];
+	double tMax[3], tDelta[3];
+	const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) * (1 - t0);
+	if (len < 1e-9) return;
+	for (int a = 0; a < 3; ++a)
+	{
+		const double dir = d[a];
+		idx[a] = std::clamp(static_cast<int>(std::floor((p[a] - lo[a]) / r)), 0, n[a] - 1);
+		step[a] = dir > 0 ? 1 : -1;
+		const double inv = std::abs(dir) > 1e-12 ? 1.0 / std::abs(dir) : std::numeric_limits<double>::infinity();
+		const double boundary = lo[a] + (idx[a] + (dir > 0 ? 1 : 0)) * r;
+		tMax[a] = std::abs(dir) > 1e-12 ? std::abs(boundary - p[a]) * inv : std::numeric_limits<double>::infinity();
+		tDelta[a] = r * inv;
+	}
+	// Parameters are in units of the full segment d; stop at the end voxel.
+	const int target[3] = {ex, ey, ez};
+	for (int guard = 0; guard < n[0] + n[1] + n[2]; ++guard)
+	{
+		if (idx[0] == target[0] && idx[1] == target[1] && idx[2] == target[2]) return;
+		const size_t v = g.linear(idx[0], idx[1], idx[2]);
+		if (stamp_[v] != step_)
+		{
+			stamp_[v] = step_;
+			cells_[v] = static_cast<int8_t>(std::max<int>(clamp_min_, cells_[v] - miss_dec_));
+		}
+		const int a = tMax[0] < tMax[1] ? (tMax[0] < tMax[2] ? 0 : 2) : (tMax[1] < tMax[2] ? 1 : 2);
+		if (tMax[a] > 1.0) return;
+		idx[a] += step[a];
+		if (idx[a] < 0 || idx[a] >= n[a]) return;
+		tMax[a] += tDelta[a];
+	}
+}
+
+size_t CLogOddsVoxelMap::insertPointCloud(const std::vector<mrpt::math::TPoint3Df>& pts, const mrpt::math::TPoint3D& s)
+{
+	updateThresholds();	 // insertionOptions may have been edited since the last step
+	if (++step_ == 0) std::fill(stamp_.begin(), stamp_.end(), 0), step_ = 1;	// stamp wrap-around
+	const auto& g = geom_;
+	const double max_r2 = insertionOptions.max_range_m * insertionOptions.max_range_m;
+	const float k = static_cast<float>(256.0 / g.resolution_m);
+	std::vector<size_t> hit_voxels;
+	std::vector<int> hit_idx;
+	hit_voxels.reserve(pts.size() / 4);
+	for (const auto& p : pts)
+	{
+		const double dx = p.x - s.x, dy = p.y - s.y, dz = p.z - s.z;
+		if (!std::isfinite(p.x) || dx * dx + dy * dy + dz * dz > max_r2) continue;
+		const int ix = g.toIx(p.x), iy = g.toIy(p.y), iz = g.toIz(p.z);
+		if (!g.contains(ix, iy, iz)) continue;
+		const size_t v = g.linear(ix, iy, iz);
+		// Decorrelation: only the first point of a voxel in this step updates its log-odds; every
+		// point still refines the voxel's mean point.
+		const bool first = stamp_[v] != step_;
+		if (first) stamp_[v] = step_;
+		if (first || !insertionOptions.decorrelate) hit_voxels.push_back(v), hit_idx.insert(hit_idx.end(), {ix, iy, iz});
+		// Running mean of the hit offsets (saturating weight keeps it adaptive).
+		const uint8_t w = hits_[v] = static_cast<uint8_t>(std::min(hits_[v] + 1, 16));
+		const float off[3] = {static_cast<float>((p.x - g.centreX(ix)) * k), static_cast<float>((p.y - g.centreY(iy)) * k),
+							  static_cast<float>((p.z - g.centreZ(iz)) * k)};
+		for (int a = 0; a < 3; ++a)
+		{
+			int8_t& o = offsets_[3 * v + a];
+			o = static_cast<int8_t>(std::clamp(std::lround(o + (off[a] - o) / w), -127L, 127L));
+		}
+	}
+	for (size_t h = 0; h < hit_voxels.size(); ++h) castMisses(s, hit_idx[3 * h], hit_idx[3 * h + 1], hit_idx[3 * h + 2]);
+	for (size_t v : hit_voxels) cells_[v] = static_cast<int8_t>(std::min<int>(clamp_max_, cells_[v] + hit_inc_));
+	return hit_voxels.size();
+}
+
+bool CLogOddsVoxelMap::recentre(double x, double y)
+{
+	auto& g = geom_;
+	const int sx = static_cast<int>(std::lround((x - (g.x0 + 0.5 * g.nx * g.resolution_m)) / g.resolution_m));
+	const int sy = static_cast<int>(std::lround((y - (g.y0 + 0.5 * g.ny * g.resolution_m)) / g.resolution_m));
+	// Move only when the robot is more than a quarter window from the centre (amortized cost).
+	if (std::abs(sx) < g.nx / 4 && std::abs(sy) < g.ny / 4) return false;
+	const size_t n = g.count();
+	std::vector<int8_t> cells(n, 0), offsets(3 * n, 0);
+	std::vector<uint8_t> hits(n, 0);
+	std::vector<uint16_t> stamp(n, 0);
+	for (int iz = 0; iz < g.nz; ++iz)
+		for (int iy = 0; iy < g.ny; ++iy)
+			for (int ix = 0; ix < g.nx; ++ix)
+			{
+				const int ox = ix + sx, oy = iy + sy;
+				if (ox < 0 || oy < 0 || ox >= g.nx || oy >= g.ny) continue;
+				const size_t to = g.linear(ix, iy, iz), from = g.linear(ox, oy, iz);
+				cells[to] = cells_[from], hits[to] = hits_[from], stamp[to] = stamp_[from];
+				for (int a = 0; a < 3; ++a) offsets[3 * to + a] = offsets_[3 * from + a];
+			}
+	cells_.swap(cells), hits_.swap(hits), offsets_.swap(offsets), stamp_.swap(stamp);
+	g.x0 += sx * g.resolution_m;
+	g.y0 += sy * g.resolution_m;
+	return true;
+}
+}  // namespace lsm

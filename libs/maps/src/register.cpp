@@ -1,0 +1,15 @@
+#include "lsm/maps/register.h"
+
+#include <mrpt/rtti/CObject.h>
+
+#include "lsm/maps/CLogOddsVoxelMap.h"
+#include "lsm/maps/CSafetyGridMap.h"
+
+namespace lsm
+{
+void registerAllClasses_lsm_maps()
+{
+	mrpt::rtti::registerClass(CLASS_ID(lsm::CLogOddsVoxelMap));
+	mrpt::rtti::registerClass(CLASS_ID(lsm::CSafetyGridMap));
+}
+}  // namespace lsm

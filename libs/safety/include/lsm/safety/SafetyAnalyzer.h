@@ -1,0 +1,78 @@
+#pragma once
+/** @file SafetyAnalyzer.h
+ * The 2009 paper's safety analysis of a 3D model (Murarka & Kuipers, IROS 2009, §C-D):
+ *  1. columns of occupied voxels -> surfaces (ColumnSurfaces);
+ *  2. segmentation into regions of equal height: connected components of traversable surfaces
+ *     joined through height steps <= max_step_m, split by local slope into level, incline and
+ *     steep parts; a plane fitted to each region by linear least squares;
+ *  3. reachability from the robot's region: regions join across steps <= max_step_m (also across
+ *     small unobserved gaps) when their plane's slope is traversable;
+ *  4. labels by the same rules as the simulator's ground truth (README "Ground-truth labels"):
+ *     reachable -> GROUND (slope = its plane's), solid 0.10 m above the neighbouring reachable
+ *     surface up to robot height -> ABOVE_GROUND, lower -> BELOW_GROUND, reachable cells along a
+ *     drop (including a drop seen across the unobserved strip an occluding lip leaves) ->
+ *     DROP_OFF_EDGE, no evidence -> UNKNOWN.
+ * Stateless apart from its parameters; thread-compatible.
+ */
+#include <mrpt/config/CLoadableOptions.h>
+
+#include <string>
+#include <vector>
+
+#include "lsm/core/SafetyMapFiles.h"
+#include "lsm/safety/ColumnSurfaces.h"
+
+namespace lsm
+{
+class CLogOddsVoxelMap;
+}
+
+namespace lsm::safety
+{
+struct Region
+{
+	int id = 0;
+	int cells = 0;
+	double a = 0, b = 0, c = 0;	 //!< plane z = a x + b y + c (least squares)
+	double slope_deg = 0;
+	double rms_m = 0;  //!< residual of the fit
+	bool traversable = false;
+	bool reachable = false;
+};
+
+struct SafetyAnalysis
+{
+	SafetyMapData map;	//!< labels, height, slope over the voxel window
+	std::vector<Region> regions;
+	int start_regions = 0;	//!< regions the robot stands on / starts from
+};
+
+class SafetyAnalyzer
+{
+   public:
+	struct Parameters : mrpt::config::CLoadableOptions
+	{
+		double robot_height_m = 1.4;
+		double clearance_margin_m = 0.1;
+		double max_step_m = 0.03;  //!< traversable height step [m]
+		double max_slope_deg = 10.0;  //!< traversable incline [deg]
+		double level_slope_deg = 3.0;  //!< below this a surface is level ground
+		double obstacle_min_height_m = 0.10;
+		double drop_min_m = 0.10;
+		double drop_search_m = 0.6;	 //!< look this far across unobserved cells for a lower surface [m]
+		double gap_bridge_m = 0.15;	 //!< regions this close (across unobserved cells) are neighbours [m]
+		int min_region_cells = 6;  //!< smaller regions do not become ground on their own
+		int slope_window_cells = 2;	 //!< half-size of the local slope window [cells]
+		double start_radius_m = 3.0;  //!< regions at the robot's height within this radius start reachability
+
+		void loadFromConfigFile(const mrpt::config::CConfigFileBase& cfg, const std::string& section) override;
+		void saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const override;
+	} params;
+
+	/** Step 1: the surfaces of every column of the map's occupied voxels. */
+	static ColumnSurfaces extractColumns(const CLogOddsVoxelMap& map);
+	/** Steps 2-4 for a robot standing at (x, y) on ground at height z_ground. */
+	SafetyAnalysis analyze(const ColumnSurfaces& cols, double robot_x, double robot_y, double z_ground = 0.0) const;
+};
+
+}  // namespace lsm::safety

@@ -1,0 +1,41 @@
+#pragma once
+// Private: the working state of one SafetyAnalyzer::analyze() call, one method per step.
+#include <map>
+#include <vector>
+
+#include "lsm/safety/SafetyAnalyzer.h"
+
+namespace lsm::safety::detail
+{
+class Analysis
+{
+   public:
+	Analysis(const ColumnSurfaces& cols, const SafetyAnalyzer::Parameters& p);
+	SafetyAnalysis run(double robot_x, double robot_y, double z_ground);
+
+   private:
+	void chooseSurfaces();
+	void segment();
+	void localSlopes(std::vector<float>& slope) const;
+	void splitBySlope(const std::vector<float>& slope);
+	void mergeSmallRegions();
+	void fitPlanes();
+	void buildAdjacency();
+	void reachability(double rx, double ry, double z_ground);
+	void referenceHeights(double z_ground);
+	void label();
+	void dropEdges();
+	int relabelComponents(const std::vector<int>& key);
+
+	const ColumnSurfaces& cols_;
+	const SafetyAnalyzer::Parameters& p_;
+	const GridGeometry& g_;
+	std::vector<float> h_;	//!< chosen (lowest traversable) surface height per cell, NaN = none
+	std::vector<int> region_;  //!< region per cell, -1 = none
+	std::vector<Region> regions_;
+	std::map<std::pair<int, int>, std::vector<float>> boundary_steps_;	//!< region pair -> steps
+	std::vector<float> ref_;  //!< reference (nearest reachable) height per cell
+	SafetyAnalysis out_;
+};
+
+}  // namespace lsm::safety::detail

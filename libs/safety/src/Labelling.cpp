@@ -1,0 +1,175 @@
+// Steps 3-4 of the safety analysis: reachability over regions, reference heights, labels.
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <limits>
+
+#include "AnalysisImpl.h"
+
+namespace lsm::safety
+{
+SafetyAnalysis SafetyAnalyzer::analyze(const ColumnSurfaces& cols, double rx, double ry, double z_ground) const
+{
+	detail::Analysis a(cols, params);
+	return a.run(rx, ry, z_ground);
+}
+}  // namespace lsm::safety
+
+namespace lsm::safety::detail
+{
+namespace
+{
+constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+constexpr int kDx[4] = {1, -1, 0, 0}, kDy[4] = {0, 0, 1, -1};
+}  // namespace
+
+SafetyAnalysis Analysis::run(double rx, double ry, double z_ground)
+{
+	chooseSurfaces();
+	segment();
+	buildAdjacency();
+	reachability(rx, ry, z_ground);
+	referenceHeights(z_ground);
+	label();
+	dropEdges();
+	out_.regions = regions_;
+	return std::move(out_);
+}
+
+void Analysis::reachability(double rx, double ry, double z_ground)
+{
+	const double r2 = p_.start_radius_m * p_.start_radius_m;
+	std::deque<int> q;
+	for (int y = 0; y < g_.height; ++y)
+		for (int x = 0; x < g_.width; ++x)
+		{
+			const int r = region_[g_.linear(x, y)];
+			if (r < 0 || regions_[r].reachable || !regions_[r].traversable || regions_[r].cells < p_.min_region_cells) continue;
+			const double dx = g_.centreX(x) - rx, dy = g_.centreY(y) - ry;
+			if (dx * dx + dy * dy > r2) continue;
+			const auto& R = regions_[r];
+			if (std::abs(R.a * rx + R.b * ry + R.c - z_ground) <= p_.max_step_m + 0.02) regions_[r].reachable = true, q.push_back(r), ++out_.start_regions;
+		}
+	std::vector<std::vector<std::pair<int, float>>> adj(regions_.size());
+	for (auto& [key, steps] : boundary_steps_)
+	{
+		std::nth_element(steps.begin(), steps.begin() + steps.size() / 2, steps.end());
+		const float med = steps[steps.size() / 2];
+		adj[key.first].emplace_back(key.second, med);
+		adj[key.second].emplace_back(key.first, med);
+	}
+	while (!q.empty())
+	{
+		const int r = q.front();
+		q.pop_front();
+		for (const auto& [n, step] : adj[r])
+			if (!regions_[n].reachable && regions_[n].traversable && step <= p_.max_step_m) regions_[n].reachable = true, q.push_back(n);
+	}
+}
+
+void Analysis::referenceHeights(double z_ground)
+{
+	ref_.assign(g_.cellCount(), kNaN);
+	std::deque<std::pair<int, int>> q;
+	for (int y = 0; y < g_.height; ++y)
+		for (int x = 0; x < g_.width; ++x)
+		{
+			const size_t c = g_.linear(x, y);
+			if (region_[c] >= 0 && regions_[region_[c]].reachable) ref_[c] = h_[c], q.emplace_back(x, y);
+		}
+	if (q.empty())
+	{
+		std::fill(ref_.begin(), ref_.end(), static_cast<float>(z_ground));
+		return;
+	}
+	while (!q.empty())
+	{
+		const auto [x, y] = q.front();
+		q.pop_front();
+		for (int d = 0; d < 4; ++d)
+		{
+			const int nx = x + kDx[d], ny = y + kDy[d];
+			if (!g_.contains(nx, ny) || !std::isnan(ref_[g_.linear(nx, ny)])) continue;
+			ref_[g_.linear(nx, ny)] = ref_[g_.linear(x, y)];
+			q.emplace_back(nx, ny);
+		}
+	}
+}
+
+void Analysis::label()
+{
+	auto& m = out_.map;
+	m.geom = g_;
+	m.labels.assign(g_.cellCount(), code(Label::Unknown));
+	m.height_m.assign(g_.cellCount(), kNaN);
+	m.slope_deg.assign(g_.cellCount(), kNaN);
+	const double clearance = p_.robot_height_m + p_.clearance_margin_m;
+	const double level_tol = std::max(p_.max_step_m, 0.5 * p_.obstacle_min_height_m);
+	for (size_t c = 0; c < g_.cellCount(); ++c)
+	{
+		const auto& col = cols_.columns[c];
+		if (col.empty()) continue;
+		const int r = region_[c];
+		if (r >= 0 && regions_[r].reachable)
+		{
+			m.labels[c] = code(Label::Ground), m.height_m[c] = h_[c], m.slope_deg[c] = static_cast<float>(regions_[r].slope_deg);
+			continue;
+		}
+		const double ref = ref_[c], lo = ref + p_.obstacle_min_height_m, hi = ref + clearance;
+		const Surface* top = nullptr;
+		bool above = false;
+		for (const auto& s : col)
+		{
+			if (s.z_top >= lo && s.z_lo <= hi) above = true;
+			if (s.z_top < hi) top = &s;
+		}
+		Label l = Label::Unknown;
+		if (above)
+			l = Label::AboveGround;
+		else if (top)
+		{
+			const double dh = top->z_top - ref;
+			const bool steep = r >= 0 && !regions_[r].traversable;
+			l = dh > level_tol || (steep && dh >= -level_tol) ? Label::AboveGround : dh < -level_tol ? Label::BelowGround : Label::Ground;
+		}
+		m.labels[c] = code(l);
+		if (top) m.height_m[c] = top->z_top;
+		if (r >= 0) m.slope_deg[c] = static_cast<float>(regions_[r].slope_deg);
+	}
+}
+
+void Analysis::dropEdges()
+{
+	// A reachable cell is a drop-off edge when, looking outwards (4 directions) across at most
+	// drop_search_m of unobserved cells, the first observed surface is more than drop_min_m lower:
+	// a drop's lower side is often seen only beyond the strip its lip occludes.
+	auto& m = out_.map;
+	const int reach = std::max(1, static_cast<int>(std::lround(p_.drop_search_m / g_.resolution_m)));
+	std::vector<size_t> edges;
+	for (int y = 0; y < g_.height; ++y)
+		for (int x = 0; x < g_.width; ++x)
+		{
+			const size_t c = g_.linear(x, y);
+			if (m.labels[c] != code(Label::Ground) || region_[c] < 0 || !regions_[region_[c]].reachable) continue;
+			for (int d = 0; d < 4; ++d)
+			{
+				bool edge = false;
+				for (int k = 1; k <= reach; ++k)
+				{
+					const int nx = x + kDx[d] * k, ny = y + kDy[d] * k;
+					if (!g_.contains(nx, ny)) break;
+					const size_t nc = g_.linear(nx, ny);
+					if (cols_.columns[nc].empty()) continue;
+					edge = m.labels[nc] == code(Label::BelowGround) || (!std::isnan(m.height_m[nc]) && m.height_m[nc] < h_[c] - p_.drop_min_m);
+					break;
+				}
+				if (edge)
+				{
+					edges.push_back(c);
+					break;
+				}
+			}
+		}
+	for (size_t c : edges) m.labels[c] = code(Label::DropOffEdge);
+}
+}  // namespace lsm::safety::detail

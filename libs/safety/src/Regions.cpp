@@ -1,0 +1,122 @@
+// Step 2 (cont.): small-region merging, plane fits, region adjacency.
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+#include "AnalysisImpl.h"
+
+namespace lsm::safety::detail
+{
+namespace
+{
+constexpr int kDx[4] = {1, -1, 0, 0}, kDy[4] = {0, 0, 1, -1};
+}
+
+void Analysis::mergeSmallRegions()
+{
+	for (int pass = 0; pass < 2; ++pass)
+	{
+		std::unordered_map<int, int> size;
+		for (int r : region_)
+			if (r >= 0) ++size[r];
+		std::unordered_map<int, std::unordered_map<int, int>> votes;  // small region -> neighbour -> count
+		for (int y = 0; y < g_.height; ++y)
+			for (int x = 0; x < g_.width; ++x)
+			{
+				const size_t c = g_.linear(x, y);
+				const int r = region_[c];
+				if (r < 0 || size[r] >= p_.min_region_cells) continue;
+				for (int d = 0; d < 4; ++d)
+				{
+					if (!g_.contains(x + kDx[d], y + kDy[d])) continue;
+					const size_t nc = g_.linear(x + kDx[d], y + kDy[d]);
+					const int nr = region_[nc];
+					if (nr >= 0 && nr != r && size[nr] > size[r] && std::abs(h_[nc] - h_[c]) <= p_.max_step_m) ++votes[r][nr];
+				}
+			}
+		if (votes.empty()) break;
+		std::unordered_map<int, int> target;
+		for (const auto& [r, v] : votes)
+			target[r] = std::max_element(v.begin(), v.end(), [](const auto& a, const auto& b) { return a.second < b.second; })->first;
+		for (int& r : region_)
+			if (r >= 0 && target.count(r)) r = target[r];
+	}
+	// Compact ids.
+	std::unordered_map<int, int> remap;
+	for (int& r : region_)
+		if (r >= 0) r = remap.emplace(r, static_cast<int>(remap.size())).first->second;
+	regions_.assign(remap.size(), Region{});
+	for (size_t i = 0; i < regions_.size(); ++i) regions_[i].id = static_cast<int>(i);
+}
+
+void Analysis::fitPlanes()
+{
+	std::vector<Eigen::Matrix3d> A(regions_.size(), Eigen::Matrix3d::Zero());
+	std::vector<Eigen::Vector3d> b(regions_.size(), Eigen::Vector3d::Zero());
+	std::vector<Eigen::Vector3d> ref(regions_.size(), Eigen::Vector3d::Zero());
+	std::vector<bool> has_ref(regions_.size(), false);
+	for (int y = 0; y < g_.height; ++y)
+		for (int x = 0; x < g_.width; ++x)
+		{
+			const size_t c = g_.linear(x, y);
+			const int r = region_[c];
+			if (r < 0) continue;
+			const Eigen::Vector3d p(g_.centreX(x), g_.centreY(y), h_[c]);
+			if (!has_ref[r]) ref[r] = p, has_ref[r] = true;	 // centre the fit for conditioning
+			const Eigen::Vector3d row(p.x() - ref[r].x(), p.y() - ref[r].y(), 1.0);
+			A[r] += row * row.transpose();
+			b[r] += row * p.z();
+			++regions_[r].cells;
+		}
+	for (size_t r = 0; r < regions_.size(); ++r)
+	{
+		auto& R = regions_[r];
+		Eigen::Vector3d s(0, 0, b[r].z() / std::max(1, R.cells));
+		if (R.cells >= 6 && std::abs(A[r].determinant()) > 1e-12) s = A[r].ldlt().solve(b[r]);
+		R.a = s.x(), R.b = s.y(), R.c = s.z() - s.x() * ref[r].x() - s.y() * ref[r].y();
+		R.slope_deg = std::atan(std::hypot(R.a, R.b)) * 180 / M_PI;
+		R.traversable = R.slope_deg <= p_.max_slope_deg;
+	}
+	std::vector<double> sse(regions_.size(), 0.0);
+	for (int y = 0; y < g_.height; ++y)
+		for (int x = 0; x < g_.width; ++x)
+		{
+			const size_t c = g_.linear(x, y);
+			const int r = region_[c];
+			if (r < 0) continue;
+			const auto& R = regions_[r];
+			const double e = h_[c] - (R.a * g_.centreX(x) + R.b * g_.centreY(y) + R.c);
+			sse[r] += e * e;
+		}
+	for (size_t r = 0; r < regions_.size(); ++r) regions_[r].rms_m = std::sqrt(sse[r] / std::max(1, regions_[r].cells));
+}
+
+void Analysis::buildAdjacency()
+{
+	// Steps between 4-neighbour cells of different regions, also across up to gap_bridge_m of
+	// unobserved cells (texture-less patches leave holes in stereo ground).
+	const int gap = static_cast<int>(std::lround(p_.gap_bridge_m / g_.resolution_m));
+	boundary_steps_.clear();
+	for (int y = 0; y < g_.height; ++y)
+		for (int x = 0; x < g_.width; ++x)
+		{
+			const size_t c = g_.linear(x, y);
+			if (region_[c] < 0) continue;
+			for (int d = 0; d < 4; ++d)
+				for (int k = 1; k <= gap + 1; ++k)
+				{
+					const int nx = x + kDx[d] * k, ny = y + kDy[d] * k;
+					if (!g_.contains(nx, ny)) break;
+					const size_t nc = g_.linear(nx, ny);
+					if (region_[nc] < 0) continue;	// unobserved: look further
+					if (region_[nc] != region_[c])
+					{
+						const auto key = std::minmax(region_[c], region_[nc]);
+						boundary_steps_[{key.first, key.second}].push_back(std::abs(h_[nc] - h_[c]));
+					}
+					break;
+				}
+		}
+}
+}  // namespace lsm::safety::detail

@@ -1,0 +1,3 @@
+lsm_add_test(test_maps
+  SOURCES test_CLogOddsVoxelMap.cpp test_CSafetyGridMap.cpp test_MapsFromIni.cpp
+  DEPS lsm::all mrpt::opengl opencv_imgcodecs)

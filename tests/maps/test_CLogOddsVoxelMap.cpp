@@ -1,0 +1,185 @@
+// CLogOddsVoxelMap: ray casting against a brute-force reference, the paper's update rules,
+// scrolling, serialization, CMultiMetricMap .ini creation.
+#include <gtest/gtest.h>
+#include <mrpt/io/CMemoryStream.h>
+#include <mrpt/maps/CSimplePointsMap.h>
+#include <mrpt/obs/CObservationOdometry.h>
+#include <mrpt/obs/CObservationPointCloud.h>
+#include <mrpt/opengl/CSetOfObjects.h>
+#include <mrpt/serialization/CArchive.h>
+
+#include <random>
+#include <set>
+#include <tuple>
+
+#include "lsm/maps/CLogOddsVoxelMap.h"
+
+namespace
+{
+using lsm::CLogOddsVoxelMap;
+using mrpt::math::TPoint3D;
+using mrpt::math::TPoint3Df;
+using Voxel = std::tuple<int, int, int>;
+
+/** Brute force: the voxels a segment passes through, by sampling every 10 micrometres. */
+std::set<Voxel> sampledVoxels(const lsm::VoxelGridGeometry& g, const TPoint3D& a, const TPoint3D& b)
+{
+	std::set<Voxel> out;
+	const double len = std::sqrt((b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y) + (b.z - a.z) * (b.z - a.z));
+	const int n = static_cast<int>(len / 1e-5) + 1;
+	for (int i = 0; i <= n; ++i)
+	{
+		const double t = double(i) / n;
+		const double x = a.x + t * (b.x - a.x), y = a.y + t * (b.y - a.y), z = a.z + t * (b.z - a.z);
+		const int ix = g.toIx(x), iy = g.toIy(y), iz = g.toIz(z);
+		if (g.contains(ix, iy, iz)) out.emplace(ix, iy, iz);
+	}
+	return out;
+}
+
+std::set<Voxel> voxelsWith(const CLogOddsVoxelMap& m, int value)
+{
+	std::set<Voxel> out;
+	const auto& g = m.geometry();
+	for (int iz = 0; iz < g.nz; ++iz)
+		for (int iy = 0; iy < g.ny; ++iy)
+			for (int ix = 0; ix < g.nx; ++ix)
+				if (m.logOdds(ix, iy, iz) == value) out.emplace(ix, iy, iz);
+	return out;
+}
+
+TEST(CLogOddsVoxelMap, GeometryOfTheDefaultLocalGrid)
+{
+	const CLogOddsVoxelMap m;  // the paper's 10 m x 10 m x 4 m at 5 cm
+	EXPECT_EQ(m.geometry().nx, 200);
+	EXPECT_EQ(m.geometry().ny, 200);
+	EXPECT_EQ(m.geometry().nz, 80);
+	EXPECT_DOUBLE_EQ(m.geometry().x0, -5.0);
+	EXPECT_DOUBLE_EQ(m.geometry().z0, -1.5);
+	EXPECT_TRUE(m.isEmpty());
+}
+
+TEST(CLogOddsVoxelMap, RayCastingMatchesBruteForceReference)
+{
+	std::mt19937 rng(7);
+	std::uniform_real_distribution<double> u(-2.4, 2.4), uz(-0.4, 1.9);
+	CLogOddsVoxelMap m(5.0, 5.0, 2.5, -0.5, 0.05);
+	const auto& g = m.geometry();
+	for (int trial = 0; trial < 25; ++trial)
+	{
+		m.clear();
+		const TPoint3D s(u(rng), u(rng), uz(rng));
+		const TPoint3Df p(static_cast<float>(u(rng)), static_cast<float>(u(rng)), static_cast<float>(uz(rng)));
+		m.insertPointCloud({p}, s);
+		const int ex = g.toIx(p.x), ey = g.toIy(p.y), ez = g.toIz(p.z);
+		// Rays are cast to the centre of the end voxel; every voxel before it gets one miss.
+		auto expected = sampledVoxels(g, s, TPoint3D(g.centreX(ex), g.centreY(ey), g.centreZ(ez)));
+		expected.erase({ex, ey, ez});
+		const auto misses = voxelsWith(m, -5);	// miss_prob 0.42 -> -5 in 1/16 log-odds units
+		EXPECT_EQ(misses, expected) << "trial " << trial;
+		EXPECT_EQ(m.logOdds(ex, ey, ez), 14) << "hit_prob 0.70 -> +14";
+	}
+}
+
+TEST(CLogOddsVoxelMap, OnePointPerVoxelPerTimeStep)
+{
+	CLogOddsVoxelMap m;
+	const TPoint3D s(0, 0, 1.2);
+	m.insertPointCloud({{2.01f, 0.01f, 0.01f}, {2.02f, 0.02f, 0.02f}, {2.03f, 0.03f, 0.03f}}, s);
+	const auto& g = m.geometry();
+	EXPECT_EQ(m.logOdds(g.toIx(2.01), g.toIy(0.01), g.toIz(0.01)), 14);	 // once, not three times
+	// Mean point of the hits: (2.02, 0.02, 0.02) within the 1/256-voxel offset resolution.
+	const auto p = m.voxelPoint(g.toIx(2.01), g.toIy(0.01), g.toIz(0.01));
+	EXPECT_NEAR(p.x, 2.02, 0.001);
+	EXPECT_NEAR(p.z, 0.02, 0.001);
+	m.insertionOptions.decorrelate = false;
+	m.clear();
+	m.insertPointCloud({{2.01f, 0.01f, 0.01f}, {2.02f, 0.02f, 0.02f}}, s);
+	EXPECT_EQ(m.logOdds(g.toIx(2.01), g.toIy(0.01), g.toIz(0.01)), 28);
+}
+
+TEST(CLogOddsVoxelMap, AVoxelHitInAStepIsNotDecrementedAndMissesCountOnce)
+{
+	CLogOddsVoxelMap m;
+	const auto& g = m.geometry();
+	const TPoint3D s(0.025, 0.025, 1.025);
+	// B lies on the ray to A; two rays (to A and C) share their first voxels.
+	const TPoint3Df A(2.025f, 0.025f, 1.025f), B(1.025f, 0.025f, 1.025f), C(2.025f, 0.075f, 1.025f);
+	m.insertPointCloud({A, B, C}, s);
+	EXPECT_EQ(m.logOdds(g.toIx(B.x), g.toIy(B.y), g.toIz(B.z)), 14);
+	EXPECT_EQ(m.logOdds(g.toIx(0.525), g.toIy(0.025), g.toIz(1.025)), -5);	// on both rays: one miss
+}
+
+TEST(CLogOddsVoxelMap, ClampsAndBecomesOccupiedAfterRepeatedHits)
+{
+	CLogOddsVoxelMap m;
+	const auto& g = m.geometry();
+	const TPoint3Df p(1.5f, 1.5f, 0.02f);
+	const int ix = g.toIx(p.x), iy = g.toIy(p.y), iz = g.toIz(p.z);
+	m.insertPointCloud({p}, TPoint3D(0, 0, 1.2));
+	EXPECT_FALSE(m.isOccupied(ix, iy, iz));	 // p = 0.70 < occupied_prob 0.80
+	m.insertPointCloud({p}, TPoint3D(0, 0, 1.2));
+	EXPECT_TRUE(m.isOccupied(ix, iy, iz));	// 28/16 -> p = 0.85
+	for (int i = 0; i < 20; ++i) m.insertPointCloud({p}, TPoint3D(0, 0, 1.2));
+	EXPECT_NEAR(m.probability(ix, iy, iz), 0.97, 0.01);	 // clamp_max_prob
+	EXPECT_EQ(m.countOccupied(), 1u);
+}
+
+TEST(CLogOddsVoxelMap, IgnoresPointsBeyondMaxRangeAndOutsideTheGrid)
+{
+	CLogOddsVoxelMap m;
+	m.insertionOptions.max_range_m = 3.0;
+	EXPECT_EQ(m.insertPointCloud({{3.5f, 0, 0}, {20.0f, 0, 0}, {1.0f, 0, 0}}, TPoint3D(0, 0, 0.5)), 1u);
+}
+
+TEST(CLogOddsVoxelMap, RecentreKeepsWorldContent)
+{
+	CLogOddsVoxelMap m;
+	const TPoint3Df p(3.0f, 1.0f, 0.5f);
+	m.insertPointCloud({p}, TPoint3D(0, 0, 1.2));
+	EXPECT_FALSE(m.recentre(1.0, 0.0));	 // within a quarter window: stays
+	ASSERT_TRUE(m.recentre(3.0, 0.0));
+	const auto& g = m.geometry();
+	EXPECT_NEAR(g.x0, -2.0, 1e-9);
+	EXPECT_EQ(m.logOdds(g.toIx(p.x), g.toIy(p.y), g.toIz(p.z)), 14);
+	EXPECT_EQ(voxelsWith(m, 14).size(), 1u);
+}
+
+TEST(CLogOddsVoxelMap, SerializationRoundTrip)
+{
+	CLogOddsVoxelMap m(4.0, 3.0, 2.0, -0.5, 0.1);
+	m.insertionOptions.hit_prob = 0.8;
+	m.insertPointCloud({{1.03f, 0.52f, 0.23f}, {-1.23f, 0.33f, 0.63f}}, TPoint3D(0, 0, 1.0));  // away from voxel faces
+	mrpt::io::CMemoryStream buf;
+	auto arch = mrpt::serialization::archiveFrom(buf);
+	arch << m;
+	buf.Seek(0);
+	auto obj = arch.ReadObject();
+	auto back = std::dynamic_pointer_cast<CLogOddsVoxelMap>(obj);
+	ASSERT_TRUE(back);
+	EXPECT_EQ(back->geometry().nx, m.geometry().nx);
+	EXPECT_DOUBLE_EQ(back->insertionOptions.hit_prob, 0.8);
+	EXPECT_EQ(voxelsWith(*back, 22).size(), 2u);  // the two hits: hit_prob 0.8 -> +22
+	for (int iz = 0; iz < m.geometry().nz; ++iz)
+		for (int iy = 0; iy < m.geometry().ny; ++iy)
+			for (int ix = 0; ix < m.geometry().nx; ++ix) ASSERT_EQ(back->logOdds(ix, iy, iz), m.logOdds(ix, iy, iz));
+}
+
+TEST(CLogOddsVoxelMap, InsertObservationTakesPointCloudsOnly)
+{
+	CLogOddsVoxelMap m;
+	mrpt::obs::CObservationPointCloud pc;
+	auto pts = mrpt::maps::CSimplePointsMap::Create();
+	pts->insertPoint(2.0f, 0.0f, 0.0f);	 // sensor frame
+	pc.pointcloud = pts;
+	pc.sensorPose = mrpt::poses::CPose3D(0, 0, 1.0, 0, 0, 0);
+	EXPECT_TRUE(m.insertObservation(pc, mrpt::poses::CPose3D(1.0, 0.5, 0, 0, 0, 0)));
+	const auto& g = m.geometry();
+	EXPECT_EQ(m.logOdds(g.toIx(3.0), g.toIy(0.5), g.toIz(1.0)), 14);
+	EXPECT_FALSE(m.insertObservation(mrpt::obs::CObservationOdometry()));
+	mrpt::opengl::CSetOfObjects vis;
+	m.insertPointCloud({{3.0f, 0.5f, 1.0f}}, TPoint3D(1, 0.5, 1));
+	m.getVisualizationInto(vis);
+	EXPECT_EQ(vis.size(), 1u);
+}
+}  // namespace

@@ -1,0 +1,178 @@
+// The 2009 safety analysis on hand-made 3D models (one scene per label) and through the voxel map.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <optional>
+#include <random>
+
+#include "lsm/maps/CLogOddsVoxelMap.h"
+#include "lsm/safety/SafetyAnalyzer.h"
+
+namespace
+{
+using lsm::Label;
+using lsm::safety::ColumnSurfaces;
+using lsm::safety::SafetyAnalyzer;
+using lsm::safety::Surface;
+
+/** Per cell centre: the solid runs [z_lo, z_top] of the column (bottom-up), empty = unobserved. */
+using Scene = std::function<std::vector<std::pair<float, float>>(double x, double y)>;
+
+/** A 6 m x 4 m window from (-1, -2), 5 cm cells. */
+ColumnSurfaces makeColumns(const Scene& scene)
+{
+	ColumnSurfaces c;
+	c.geom = lsm::GridGeometry::covering(-1.0, -2.0, 5.0, 2.0, 0.05);
+	c.columns.resize(c.geom.cellCount());
+	for (int iy = 0; iy < c.geom.height; ++iy)
+		for (int ix = 0; ix < c.geom.width; ++ix)
+		{
+			auto& col = c.columns[c.geom.linear(ix, iy)];
+			const double x = c.geom.centreX(ix), y = c.geom.centreY(iy);
+			for (const auto& [lo, top] : scene(x, y))
+			{
+				Surface s;
+				s.z_lo = lo, s.z_top = top, s.x = static_cast<float>(x), s.y = static_cast<float>(y);
+				if (!col.empty()) col.back().gap_above = lo - col.back().z_top;
+				col.push_back(s);
+			}
+		}
+	return c;
+}
+
+std::vector<std::pair<float, float>> floorAt(double h) { return {{static_cast<float>(h) - 0.05f, static_cast<float>(h)}}; }
+
+struct Result
+{
+	lsm::safety::SafetyAnalysis a;
+	Label at(double x, double y) const { return a.map.labelAtPoint(x, y); }
+	float slopeAt(double x, double y) const
+	{
+		const auto c = a.map.geom.cellOf(x, y);
+		return a.map.slope_deg[a.map.geom.linear(c->ix, c->iy)];
+	}
+};
+
+Result analyze(const Scene& s)
+{
+	SafetyAnalyzer an;
+	return {an.analyze(makeColumns(s), 0.0, 0.0, 0.0)};
+}
+
+TEST(SafetyAnalyzer, LevelPlaneIsGround)
+{
+	const auto r = analyze([](double, double) { return floorAt(0.0); });
+	EXPECT_EQ(r.at(2.0, 0.5), Label::Ground);
+	EXPECT_EQ(r.at(4.9, -1.9), Label::Ground);
+	EXPECT_NEAR(r.slopeAt(2.0, 0.5), 0.0, 0.1);
+	EXPECT_GE(r.a.start_regions, 1);
+}
+
+TEST(SafetyAnalyzer, BoxIsAboveGround)
+{
+	const auto r = analyze([](double x, double y) {
+		if (x > 2.0 && x < 2.6 && y > 0.0 && y < 0.8) return std::vector<std::pair<float, float>>{{-0.05f, 0.5f}};
+		return floorAt(0.0);
+	});
+	EXPECT_EQ(r.at(2.3, 0.4), Label::AboveGround);
+	EXPECT_EQ(r.at(1.5, 0.4), Label::Ground);
+	EXPECT_EQ(r.at(3.0, 0.4), Label::Ground);
+}
+
+TEST(SafetyAnalyzer, StepDownIsBelowGroundWithDropOffEdgeOnTheLip)
+{
+	const auto r = analyze([](double x, double) { return floorAt(x > 3.0 ? -0.2 : 0.0); });
+	EXPECT_EQ(r.at(3.5, 0.0), Label::BelowGround);
+	EXPECT_EQ(r.at(2.975, 0.0), Label::DropOffEdge);  // the reachable cell along the lip
+	EXPECT_EQ(r.at(2.9, 0.0), Label::Ground);
+}
+
+TEST(SafetyAnalyzer, DropSeenOnlyBeyondTheOccludedStripStillMakesAnEdge)
+{
+	// Stereo sees the lower side only beyond the strip the lip hides: 0.3 m unobserved.
+	const auto r = analyze([](double x, double) {
+		if (x > 3.0 && x < 3.3) return std::vector<std::pair<float, float>>{};
+		return floorAt(x > 3.0 ? -0.3 : 0.0);
+	});
+	EXPECT_EQ(r.at(2.975, 0.5), Label::DropOffEdge);
+	EXPECT_EQ(r.at(3.15, 0.5), Label::Unknown);
+	EXPECT_EQ(r.at(3.6, 0.5), Label::BelowGround);
+}
+
+TEST(SafetyAnalyzer, EightDegreeRampIsGroundWithItsSlope)
+{
+	const double k = std::tan(8.0 * M_PI / 180);
+	const auto r = analyze([&](double x, double) { return floorAt(x > 1.5 ? (x - 1.5) * k : 0.0); });
+	EXPECT_EQ(r.at(3.5, 0.0), Label::Ground);
+	EXPECT_NEAR(r.slopeAt(3.5, 0.0), 8.0, 1.0);
+	EXPECT_NEAR(r.slopeAt(0.5, 0.0), 0.0, 1.0);
+}
+
+TEST(SafetyAnalyzer, TwentyDegreeRampIsNotGround)
+{
+	const double k = std::tan(20.0 * M_PI / 180);
+	const auto r = analyze([&](double x, double) { return floorAt(x > 2.0 ? (x - 2.0) * k : 0.0); });
+	EXPECT_EQ(r.at(1.0, 0.0), Label::Ground);
+	EXPECT_EQ(r.at(3.0, 0.0), Label::AboveGround);
+	EXPECT_EQ(r.at(4.0, 1.0), Label::AboveGround);
+}
+
+TEST(SafetyAnalyzer, TableOverhangIsAboveGround)
+{
+	const auto r = analyze([](double x, double y) {
+		if (x > 2.0 && x < 3.0 && y > -0.5 && y < 0.5) return std::vector<std::pair<float, float>>{{-0.05f, 0.0f}, {0.70f, 0.74f}};
+		return floorAt(0.0);
+	});
+	EXPECT_EQ(r.at(2.5, 0.0), Label::AboveGround);
+	EXPECT_EQ(r.at(3.5, 0.0), Label::Ground);
+}
+
+TEST(SafetyAnalyzer, NoisyFloorWithHolesStaysGround)
+{
+	std::mt19937 rng(3);
+	std::normal_distribution<double> noise(0.0, 0.006);
+	std::uniform_real_distribution<double> u(0, 1);
+	const auto r = analyze([&](double, double) {
+		if (u(rng) < 0.15) return std::vector<std::pair<float, float>>{};  // texture-less holes
+		return floorAt(noise(rng));
+	});
+	int ground = 0, hazard = 0;
+	for (size_t i = 0; i < r.a.map.labels.size(); ++i)
+	{
+		ground += r.a.map.labels[i] == lsm::code(Label::Ground);
+		hazard += lsm::isUnsafe(static_cast<Label>(r.a.map.labels[i]));
+	}
+	EXPECT_GT(ground, 7500);  // of 9600 cells, ~8160 observed
+	EXPECT_LT(hazard, 50);
+}
+
+TEST(SafetyAnalyzer, EmptyModelIsUnknownEverywhere)
+{
+	const auto r = analyze([](double, double) { return std::vector<std::pair<float, float>>{}; });
+	for (uint8_t l : r.a.map.labels) ASSERT_EQ(l, lsm::code(Label::Unknown));
+	EXPECT_EQ(r.a.start_regions, 0);
+}
+
+TEST(SafetyAnalyzer, FromTheVoxelMapEndToEnd)
+{
+	// Points on the floor z = 0 and on a 0.6 m box, seen three times from a camera at 1.2 m.
+	lsm::CLogOddsVoxelMap map;
+	std::vector<mrpt::math::TPoint3Df> pts;
+	for (double x = 1.5; x < 4.5; x += 0.02)
+		for (double y = -1.0; y < 1.0; y += 0.02)
+		{
+			const bool box = x > 3.0 && x < 3.5 && y > -0.25 && y < 0.25;
+			pts.push_back({static_cast<float>(x), static_cast<float>(y), box ? 0.6f : 0.01f});
+		}
+	for (double z = 0.0; z < 0.6; z += 0.02)
+		for (double y = -0.24; y < 0.25; y += 0.02) pts.push_back({3.01f, static_cast<float>(y), static_cast<float>(z)});
+	for (int k = 0; k < 3; ++k) map.insertPointCloud(pts, mrpt::math::TPoint3D(0, 0, 1.2));
+	const ColumnSurfaces cols = SafetyAnalyzer::extractColumns(map);
+	SafetyAnalyzer an;
+	const auto a = an.analyze(cols, 0.0, 0.0, 0.0);
+	EXPECT_EQ(a.map.labelAtPoint(2.0, 0.5), Label::Ground);
+	EXPECT_EQ(a.map.labelAtPoint(3.25, 0.0), Label::AboveGround);
+	EXPECT_EQ(a.map.labelAtPoint(0.5, 0.0), Label::Unknown);  // never seen
+}
+}  // namespace
