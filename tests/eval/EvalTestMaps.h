@@ -1,4 +1,5 @@
 #pragma once
+#include "../common/TempDirTest.h"
 /** @file EvalTestMaps.h  Hand-made maps shared by the eval tests. */
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -68,25 +69,7 @@ inline SafetyMapData handPrediction(double ox_m = 1.0, double oy_m = 2.0)
 	return m;
 }
 
-/** A fresh folder under the system temp dir, removed at the end of the test. */
-class TempDirTest : public ::testing::Test
-{
-   protected:
-	void SetUp() override
-	{
-		const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-		dir_ = std::filesystem::temp_directory_path() /
-			   ("lsm_test_eval_" + std::to_string(::getpid()) + "_" + info->test_suite_name() + "_" + info->name());
-		std::filesystem::remove_all(dir_);
-		std::filesystem::create_directories(dir_);
-	}
-	void TearDown() override
-	{
-		std::error_code ec;
-		std::filesystem::remove_all(dir_, ec);
-	}
-	std::string path(const std::string& rel) const { return (dir_ / rel).string(); }
-	std::filesystem::path dir_;
-};
+/** The shared per-test temporary folder fixture (tests/common). */
+using TempDirTest = lsm::test::TempDirTest;
 
 }  // namespace lsm::eval::test
