@@ -1,4 +1,5 @@
 find_package(benchmark REQUIRED)
+include(${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.stereo.txt)
 add_executable(bench_sim bench_sim.cpp)
 target_link_libraries(bench_sim PRIVATE lsm::all benchmark::benchmark)
 target_compile_definitions(bench_sim PRIVATE LSM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

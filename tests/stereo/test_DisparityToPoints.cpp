@@ -129,7 +129,7 @@ TEST(DisparityToPoints, RangeLimitsDropNearAndFarPoints)
 	EXPECT_EQ(out.size(), 3u);	// defaults keep 0.3 .. 10 m
 	DisparityToPoints::Parameters p;
 	p.min_range_m = 2.5;  // point at Z = 2 m with X, Y offsets has range sqrt(4.2225) = 2.055 m
-	p.max_range_m = 30;
+	p.max_range_m = 40;  // the 25 m deep point lies 31.7 m from the camera
 	DisparityToPoints(p).compute(disp, testRig(), mrpt::poses::CPose3D(), out);
 	ASSERT_EQ(out.size(), 2u);	// 5 m and 25 m remain
 	EXPECT_EQ(out.pixels[0], 10 * 640 + 10);

@@ -70,8 +70,10 @@ TEST(CorrelationStereoParameters, SaveLoadRoundTrip)
 	p.sgbm_mode = "hh";
 	p.sgbm_use_color = true;
 	p.bm_block_size = 15;
-	mrpt::config::CConfigFileMemory cfg;
-	p.saveToConfigFile(cfg, "stereo_cs");
+	mrpt::config::CConfigFileMemory saved;
+	p.saveToConfigFile(saved, "stereo_cs");
+	// Through the text, as a saved .ini file is read back (MRPT pads key names in memory).
+	const mrpt::config::CConfigFileMemory cfg(saved.getContent());
 	CorrelationStereo::Parameters q;
 	q.loadFromConfigFile(cfg, "stereo_cs");	 // also proves every saved key is a known key
 	EXPECT_EQ(q.num_disparities, 128);

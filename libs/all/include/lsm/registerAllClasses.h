@@ -8,6 +8,7 @@
 #include "lsm/maps/register.h"
 #include "lsm/safety/register.h"
 #include "lsm/sim/register.h"
+#include "lsm/stereo/register.h"
 
 namespace lsm
 {
@@ -15,6 +16,7 @@ inline void registerAllClasses()
 {
 	registerAllClasses_lsm_core();
 	registerAllClasses_lsm_sim();
+	registerAllClasses_lsm_stereo();
 	registerAllClasses_lsm_eval();
 	registerAllClasses_lsm_maps();
 	registerAllClasses_lsm_safety();

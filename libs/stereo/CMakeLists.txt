@@ -1,0 +1,11 @@
+lsm_add_library(stereo
+  SOURCES
+    src/DisparityAlgorithm.cpp
+    src/CorrelationStereo.cpp
+    src/CorrelationStereo_params.cpp
+    src/DisparityFilters.cpp
+    src/StereoRectifier.cpp
+    src/DisparityToPoints.cpp
+    src/register.cpp
+  PUBLIC_DEPS lsm::core mrpt::obs mrpt::poses mrpt::config opencv_core
+  PRIVATE_DEPS mrpt::vision mrpt::img opencv_imgproc opencv_calib3d)

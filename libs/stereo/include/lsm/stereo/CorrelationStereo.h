@@ -1,0 +1,133 @@
+#pragma once
+/** @file CorrelationStereo.h
+ * Correlation stereo (CS, 2008 paper §III-A): OpenCV StereoBM (on grey) or StereoSGBM behind the
+ * DisparityAlgorithm interface, with one post-processing chain shared by both matchers:
+ *
+ *  1. matching (OpenCV fixed-point disparity x16; OpenCV's own speckle filter off). OpenCV leaves
+ *     the leftmost min_disparity + num_disparities columns invalid; with `pad_left_border` the pair
+ *     is padded there with black columns so that they are matched too, and a disparity whose
+ *     matching window would reach left of the right image is invalid. Off by default: near
+ *     surfaces in that strip have their match outside the right image and get wrong disparities
+ *     (measured on lsm-sim renders: 40 % of the strip's estimates off by > 1 px, with either
+ *     left-right check); Middlebury-style scoring, which counts the strip, wants it on;
+ *  2. left-right consistency (`lr_check`): "full" matches the horizontally flipped, swapped pair with
+ *     the same matcher to get the right-view disparity dR and keeps a left pixel x only if
+ *     |dL(x) - dR(x - dL(x))| <= lr_max_diff_px (twice the matching time); "fast" uses OpenCV's
+ *     built-in check, disp12MaxDiff = ceil(lr_max_diff_px), from the same matching (nearly free);
+ *     "none" skips it. Note: OpenCV 4.6's StereoSGBM always runs its built-in check with
+ *     disp12MaxDiff >= 1, so for SGBM "none" equals "fast" with lr_max_diff_px <= 1;
+ *  3. texture filter (`min_texture`, both matchers): a pixel is invalid when the mean absolute
+ *     horizontal gradient |I(x+1) - I(x-1)| / 2 of the grey left image over the matcher's block is
+ *     below `min_texture` grey levels per pixel (BM has OpenCV's own `bm_texture_threshold` too).
+ *     Sensor noise of std s alone gives about 0.56 s; the default 1.0 suits the lsm-sim cameras
+ *     (s = 2), whose blank walls and floors otherwise fill with wrong SGBM disparities (measured:
+ *     35 % of SGBM's estimates off by > 1 px without the filter, 9 % with it). On noise-free images
+ *     (Middlebury) set it to 0: SGBM then matches smooth surfaces that the filter would remove;
+ *  4. multi-scale fill (`multiscale`): the pair is halved (cv::pyrDown), matched with the same chain
+ *     at half resolution with half the disparity range (rounded up to a multiple of 16) and the same
+ *     block size (so the block covers 4x the scene area, which succeeds where full resolution lacks
+ *     texture), and every pixel still invalid at full resolution takes 2x the disparity of its
+ *     half-resolution pixel when that one is valid;
+ *  5. speckle filter (cv::filterSpeckles): connected regions of at most `speckle_window_size` pixels
+ *     whose neighbours differ by <= `speckle_range_px` are invalidated;
+ *  6. conversion to the DisparityAlgorithm encoding (CV_32F pixels, kInvalidDisparity).
+ *
+ * Thread safety: compute() is not re-entrant (matcher state and buffers); one instance per thread.
+ */
+#include <mrpt/config/CLoadableOptions.h>
+
+#include <cstdint>
+#include <memory>
+#include <opencv2/core.hpp>
+#include <string>
+
+#include "lsm/stereo/DisparityAlgorithm.h"
+
+namespace cv
+{
+class StereoMatcher;
+}
+
+namespace lsm::stereo
+{
+class CorrelationStereo : public DisparityAlgorithm
+{
+   public:
+	enum class Matcher
+	{
+		BM,	 //!< cv::StereoBM on grey images
+		SGBM  //!< cv::StereoSGBM (mode from sgbm_mode)
+	};
+
+	/** One .ini section (e.g. [stereo_cs]) for both matchers; keys prefixed bm_ / sgbm_ are used by
+	 * that matcher only. Field name = .ini key. The key `method` (read by createDisparityAlgorithm)
+	 * is accepted in the section and ignored here. */
+	struct Parameters : mrpt::config::CLoadableOptions
+	{
+		/** @name Both matchers @{ */
+		int num_disparities = 64;  //!< disparities searched [px], multiple of 16 in [16, 256]; 64 -> Z >= f*B/64
+		int min_disparity = 0;	//!< smallest disparity searched [px], [0, 256]
+		int uniqueness_ratio = 10;	//!< best cost must beat the 2nd best by this margin [%], [0, 100]
+		std::string lr_check = "fast";	//!< left-right check: none | fast | full
+		double lr_max_diff_px = 1.0;  //!< largest |dL - dR| kept by the left-right check [px], [0, 16]
+		double min_texture = 1.0;  //!< mean |dI/dx| over the block below which a pixel is invalid [grey levels/px], [0, 255]; 0 = off
+		int speckle_window_size = 100;	//!< largest speckle region removed [px], [0, 100000]; 0 = off
+		double speckle_range_px = 1.0;	//!< disparity step that separates speckle regions [px], [0, 64]
+		bool multiscale = false;  //!< fill invalid pixels from a half-resolution match
+		bool pad_left_border = false;  //!< also match the leftmost min_disparity + num_disparities columns (step 1)
+		/** @} */
+		/** @name StereoBM only @{ */
+		int bm_block_size = 11;	 //!< matching window [px], odd, [5, 51]
+		int bm_pre_filter_cap = 31;	 //!< x-Sobel prefilter clip, [1, 63]
+		int bm_texture_threshold = 10;	//!< OpenCV's texture threshold (sum over the window), [0, 100000]
+		/** @} */
+		/** @name StereoSGBM only @{ */
+		int sgbm_block_size = 5;  //!< matching window [px], odd, [1, 21]
+		std::string sgbm_mode = "3way";	 //!< sgbm | hh | 3way | hh4 (OpenCV MODE_SGBM, _HH, _SGBM_3WAY, _HH4)
+		int sgbm_p1 = 0;  //!< smoothness penalty for |dd| = 1; 0 = 8 * channels * block^2
+		int sgbm_p2 = 0;  //!< smoothness penalty for |dd| > 1, > sgbm_p1; 0 = 32 * channels * block^2
+		int sgbm_pre_filter_cap = 63;  //!< x-derivative clip, [1, 255]
+		bool sgbm_use_color = false;  //!< match BGR (3 channels) instead of grey
+		/** @} */
+
+		void loadFromConfigFile(const mrpt::config::CConfigFileBase& cfg, const std::string& section) override;
+		void saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const override;
+		/** Throws lsm::ConfigError naming [section] key for any value out of range. */
+		void validate(const std::string& section = "stereo_cs") const;
+		/** Block size of `m` [px]. */
+		int blockSize(Matcher m) const { return m == Matcher::BM ? bm_block_size : sgbm_block_size; }
+		/** The parameters of the half-resolution level of multiscale mode (multiscale off). */
+		Parameters halfResolution() const;
+	};
+
+	/** Validates `p` (section name "stereo_cs" in messages) and builds the matcher(s). */
+	CorrelationStereo(Matcher matcher, const Parameters& p);
+	~CorrelationStereo() override;
+
+	void compute(const cv::Mat& left_bgr, const cv::Mat& right_bgr, cv::Mat& disparity_px) override;
+	std::string name() const override { return matcher_ == Matcher::BM ? "bm" : "sgbm"; }
+	double maxDisparityPx() const override { return p_.min_disparity + p_.num_disparities - 1; }
+
+	const Parameters& parameters() const { return p_; }
+	Matcher matcher() const { return matcher_; }
+
+   private:
+	/** Steps 1-5 in OpenCV's fixed point: CV_16SC1, disparity x16, invalid = invalidFixedPoint(). */
+	void computeFixedPoint(const cv::Mat& left, const cv::Mat& right, cv::Mat& disparity16);
+	/** The fixed-point value of an invalid pixel: (min_disparity - 1) * 16, as OpenCV writes it. */
+	int16_t invalidFixedPoint() const { return static_cast<int16_t>((p_.min_disparity - 1) * 16); }
+	void makeMatcherInputs(const cv::Mat& left, const cv::Mat& right);
+	/** Step 1; with `pad` the pair is padded on the left so that the leftmost columns are matched too. */
+	void match(const cv::Mat& left, const cv::Mat& right, bool pad, cv::Mat& disparity16);
+	void applyLeftRightCheck(cv::Mat& disparity16);
+	void applyMultiscaleFill(const cv::Mat& left, const cv::Mat& right, cv::Mat& disparity16);
+
+	Matcher matcher_;
+	Parameters p_;
+	cv::Ptr<cv::StereoMatcher> stereo_;
+	std::unique_ptr<CorrelationStereo> coarse_;	 //!< half-resolution level (multiscale)
+	cv::Mat grey_left_, in_left_, in_right_, flip_left_, flip_right_, disp_right_, speckle_buf_;
+	cv::Mat pad_left_, pad_right_, pad_disp_;
+};
+
+}  // namespace lsm::stereo

@@ -1,0 +1,161 @@
+#include "lsm/stereo/CorrelationStereo.h"
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgproc.hpp>
+#include <stdexcept>
+
+#include "DisparityFilters.h"
+
+namespace lsm::stereo
+{
+namespace
+{
+int sgbmMode(const std::string& m)
+{
+	if (m == "sgbm") return cv::StereoSGBM::MODE_SGBM;
+	if (m == "hh") return cv::StereoSGBM::MODE_HH;
+	if (m == "hh4") return cv::StereoSGBM::MODE_HH4;
+	return cv::StereoSGBM::MODE_SGBM_3WAY;
+}
+
+/** OpenCV's own left-right check (disp12MaxDiff) for lr_check = fast, else off (-1). */
+int opencvDisp12MaxDiff(const CorrelationStereo::Parameters& p) { return p.lr_check == "fast" ? static_cast<int>(std::ceil(p.lr_max_diff_px)) : -1; }
+
+cv::Ptr<cv::StereoMatcher> makeBM(const CorrelationStereo::Parameters& p)
+{
+	auto bm = cv::StereoBM::create(p.num_disparities, p.bm_block_size);
+	bm->setMinDisparity(p.min_disparity);
+	bm->setPreFilterType(cv::StereoBM::PREFILTER_XSOBEL);
+	bm->setPreFilterCap(p.bm_pre_filter_cap);
+	bm->setTextureThreshold(p.bm_texture_threshold);
+	bm->setUniquenessRatio(p.uniqueness_ratio);
+	bm->setDisp12MaxDiff(opencvDisp12MaxDiff(p));
+	bm->setSpeckleWindowSize(0);  // speckles are removed after the whole chain (step 5)
+	bm->setSpeckleRange(0);
+	return bm;
+}
+
+cv::Ptr<cv::StereoMatcher> makeSGBM(const CorrelationStereo::Parameters& p)
+{
+	const int cn = p.sgbm_use_color ? 3 : 1, b = p.sgbm_block_size;
+	const int p1 = p.sgbm_p1 > 0 ? p.sgbm_p1 : 8 * cn * b * b;
+	const int p2 = p.sgbm_p2 > 0 ? p.sgbm_p2 : 32 * cn * b * b;
+	return cv::StereoSGBM::create(p.min_disparity, p.num_disparities, b, p1, p2, opencvDisp12MaxDiff(p), p.sgbm_pre_filter_cap, p.uniqueness_ratio,
+								  0, 0, sgbmMode(p.sgbm_mode));
+}
+
+std::string sizeText(const cv::Mat& m) { return std::to_string(m.cols) + "x" + std::to_string(m.rows); }
+
+void checkInputs(const cv::Mat& left, const cv::Mat& right, int min_width)
+{
+	const std::string who = "CorrelationStereo::compute: ";
+	if (left.empty() || right.empty()) throw std::invalid_argument(who + (left.empty() ? "left" : "right") + " image is empty");
+	if (left.size() != right.size())
+		throw std::invalid_argument(who + "left image " + sizeText(left) + " and right image " + sizeText(right) + " differ in size");
+	if (left.type() != right.type()) throw std::invalid_argument(who + "left and right images differ in type");
+	if (left.type() != CV_8UC1 && left.type() != CV_8UC3) throw std::invalid_argument(who + "images must be 8-bit grey or BGR");
+	if (left.cols < min_width)
+		throw std::invalid_argument(who + "image width " + std::to_string(left.cols) + " is below min_disparity + num_disparities + block size = " +
+									std::to_string(min_width));
+}
+
+void toGrey(const cv::Mat& in, cv::Mat& grey)
+{
+	if (in.channels() == 1) grey = in;
+	else cv::cvtColor(in, grey, cv::COLOR_BGR2GRAY);
+}
+}  // namespace
+
+CorrelationStereo::CorrelationStereo(Matcher matcher, const Parameters& p) : matcher_(matcher), p_(p)
+{
+	p_.validate();
+	stereo_ = matcher_ == Matcher::BM ? makeBM(p_) : makeSGBM(p_);
+	if (p_.multiscale) coarse_ = std::make_unique<CorrelationStereo>(matcher_, p_.halfResolution());
+}
+
+CorrelationStereo::~CorrelationStereo() = default;
+
+void CorrelationStereo::compute(const cv::Mat& left_bgr, const cv::Mat& right_bgr, cv::Mat& disparity_px)
+{
+	cv::Mat d16;
+	computeFixedPoint(left_bgr, right_bgr, d16);
+	detail::toFloatDisparity(d16, static_cast<int16_t>(p_.min_disparity * 16), disparity_px);
+}
+
+void CorrelationStereo::computeFixedPoint(const cv::Mat& left, const cv::Mat& right, cv::Mat& disparity16)
+{
+	checkInputs(left, right, p_.min_disparity + p_.num_disparities + p_.blockSize(matcher_));
+	makeMatcherInputs(left, right);
+	match(in_left_, in_right_, p_.pad_left_border, disparity16);
+	if (p_.lr_check == "full") applyLeftRightCheck(disparity16);
+	if (p_.min_texture > 0) detail::textureFilter(grey_left_, p_.blockSize(matcher_), p_.min_texture, disparity16, invalidFixedPoint());
+	if (coarse_) applyMultiscaleFill(left, right, disparity16);
+	if (p_.speckle_window_size > 0)
+		cv::filterSpeckles(disparity16, invalidFixedPoint(), p_.speckle_window_size, std::lround(16 * p_.speckle_range_px), speckle_buf_);
+}
+
+void CorrelationStereo::makeMatcherInputs(const cv::Mat& left, const cv::Mat& right)
+{
+	toGrey(left, grey_left_);
+	const bool colour = matcher_ == Matcher::SGBM && p_.sgbm_use_color && left.channels() == 3;
+	if (colour)
+	{
+		in_left_ = left;
+		in_right_ = right;
+		return;
+	}
+	in_left_ = grey_left_;
+	toGrey(right, in_right_);
+}
+
+void CorrelationStereo::match(const cv::Mat& left, const cv::Mat& right, bool pad_left, cv::Mat& disparity16)
+{
+	if (!pad_left)
+	{
+		stereo_->compute(left, right, disparity16);
+		return;
+	}
+	// OpenCV leaves the first min_disparity + num_disparities columns invalid; black padding on the
+	// left lets them be matched.
+	const int pad = p_.min_disparity + p_.num_disparities;
+	cv::copyMakeBorder(left, pad_left_, 0, 0, pad, 0, cv::BORDER_CONSTANT, cv::Scalar::all(0));
+	cv::copyMakeBorder(right, pad_right_, 0, 0, pad, 0, cv::BORDER_CONSTANT, cv::Scalar::all(0));
+	stereo_->compute(pad_left_, pad_right_, pad_disp_);
+	pad_disp_.colRange(pad, pad + left.cols).copyTo(disparity16);
+	// The matching window around the right-image column c - d must lie inside the image.
+	const int16_t invalid = invalidFixedPoint();
+	const int halfBlock = p_.blockSize(matcher_) / 2;
+	for (int r = 0; r < disparity16.rows; ++r)
+	{
+		int16_t* d = disparity16.ptr<int16_t>(r);
+		for (int c = 0; c < std::min(pad + halfBlock, disparity16.cols); ++c)
+			if (c - ((d[c] + 8) >> 4) < halfBlock) d[c] = invalid;
+	}
+}
+
+void CorrelationStereo::applyLeftRightCheck(cv::Mat& disparity16)
+{
+	// Right-view disparity: matching the mirrored pair (mirrored right image as the reference)
+	// gives, at mirrored column x', the disparity of right-image column W-1-x'.
+	cv::flip(in_right_, flip_left_, 1);
+	cv::flip(in_left_, flip_right_, 1);
+	cv::Mat mirrored;
+	match(flip_left_, flip_right_, true, mirrored);
+	cv::flip(mirrored, disp_right_, 1);
+	const auto min16 = static_cast<int16_t>(p_.min_disparity * 16);
+	detail::leftRightCheck(disparity16, disp_right_, static_cast<int>(std::lround(16 * p_.lr_max_diff_px)), min16, invalidFixedPoint());
+}
+
+void CorrelationStereo::applyMultiscaleFill(const cv::Mat& left, const cv::Mat& right, cv::Mat& disparity16)
+{
+	cv::Mat halfL, halfR, coarse16;
+	cv::pyrDown(left, halfL);
+	cv::pyrDown(right, halfR);
+	coarse_->computeFixedPoint(halfL, halfR, coarse16);
+	detail::fillFromHalfResolution(disparity16, coarse16, static_cast<int16_t>(p_.min_disparity * 16),
+								   static_cast<int16_t>(coarse_->parameters().min_disparity * 16));
+}
+
+}  // namespace lsm::stereo

@@ -1,0 +1,27 @@
+#pragma once
+/** @file DisparityFilters.h (private)
+ * Post-processing of OpenCV fixed-point disparity maps (CV_16SC1, disparity x16), shared by the
+ * matchers of CorrelationStereo. `invalid16` is the value an invalid pixel holds; every function
+ * treats any value below `min16` (the smallest valid fixed-point disparity) as invalid.
+ */
+#include <cstdint>
+#include <opencv2/core.hpp>
+
+namespace lsm::stereo::detail
+{
+/** Keeps a left pixel x only if the right-view disparity dR at x - dL(x) (rounded) is valid and
+ * |dL(x) - dR| <= max_diff16. dR: CV_16SC1 right-view disparity of the same pair. */
+void leftRightCheck(cv::Mat& dispL16, const cv::Mat& dispR16, int max_diff16, int16_t min16, int16_t invalid16);
+
+/** Invalidates pixels whose mean |I(x+1) - I(x-1)| / 2 over a block x block window of `grey`
+ * (CV_8UC1) is below `min_texture` grey levels per pixel. */
+void textureFilter(const cv::Mat& grey, int block, double min_texture, cv::Mat& disp16, int16_t invalid16);
+
+/** Every pixel of `disp16` below min16 takes 2x the value of pixel (r/2, c/2) of `coarse16` (the
+ * half-resolution map) when that one is >= coarse_min16. */
+void fillFromHalfResolution(cv::Mat& disp16, const cv::Mat& coarse16, int16_t min16, int16_t coarse_min16);
+
+/** Fixed point -> DisparityAlgorithm encoding: CV_32FC1 pixels, kInvalidDisparity below min16. */
+void toFloatDisparity(const cv::Mat& disp16, int16_t min16, cv::Mat& disparity_px);
+
+}  // namespace lsm::stereo::detail

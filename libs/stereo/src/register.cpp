@@ -1,0 +1,6 @@
+#include "lsm/stereo/register.h"
+
+namespace lsm
+{
+void registerAllClasses_lsm_stereo() {}
+}  // namespace lsm
