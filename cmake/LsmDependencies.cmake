@@ -15,7 +15,7 @@ find_package(mrpt-vision REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(nlohmann_json REQUIRED)
-find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(Threads REQUIRED)
 
 # TCLAP ships with MRPT as a header-only 3rd-party library.
 set(LSM_TCLAP_INCLUDE_DIR /usr/include/mrpt/tclap/include)

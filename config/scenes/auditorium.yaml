@@ -9,7 +9,7 @@ extent: [-3, -5, 16, 5]
 light: {azimuth_deg: 10, elevation_deg: 80, ambient: 0.6}
 exposure: {amplitude: 0.04, period_s: 6}
 route:
-  waypoints: [[0, -1], [5.8, -1], [5.8, 0.8], [8.6, 0.8]]
+  waypoints: [[0, 0], [5.8, 0], [5.8, 0.8], [8.6, 0.8]]
   speed_mps: 0.5
   turn_rate_dps: 45
 textures:

@@ -15,4 +15,4 @@ lsm_add_library(sim
     src/SimApp.cpp
     src/register.cpp
   PUBLIC_DEPS lsm::core mrpt::obs mrpt::poses Eigen3::Eigen opencv_core
-  PRIVATE_DEPS opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
+  PRIVATE_DEPS opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json Threads::Threads)

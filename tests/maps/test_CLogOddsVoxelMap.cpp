@@ -64,6 +64,8 @@ TEST(CLogOddsVoxelMap, RayCastingMatchesBruteForceReference)
 	std::mt19937 rng(7);
 	std::uniform_real_distribution<double> u(-2.4, 2.4), uz(-0.4, 1.9);
 	CLogOddsVoxelMap m(5.0, 5.0, 2.5, -0.5, 0.05);
+	m.insertionOptions.free_margin_m = 0;  // the plain rule: misses all the way to the end voxel
+	m.insertionOptions.free_margin_rel = 0;
 	const auto& g = m.geometry();
 	for (int trial = 0; trial < 25; ++trial)
 	{
@@ -79,6 +81,18 @@ TEST(CLogOddsVoxelMap, RayCastingMatchesBruteForceReference)
 		EXPECT_EQ(misses, expected) << "trial " << trial;
 		EXPECT_EQ(m.logOdds(ex, ey, ez), 14) << "hit_prob 0.70 -> +14";
 	}
+}
+
+TEST(CLogOddsVoxelMap, FreeSpaceStopsAMarginBeforeThePoint)
+{
+	CLogOddsVoxelMap m;	 // free_margin 0.10 m + 3 % of the range
+	const auto& g = m.geometry();
+	m.insertPointCloud({{2.025f, 0.025f, 1.025f}}, TPoint3D(0.025, 0.025, 1.025));
+	// range 2.0 m -> margin 0.16 m: free space ends at x = 1.865; voxels entered before it are missed.
+	EXPECT_EQ(m.logOdds(g.toIx(1.875), g.toIy(0.025), g.toIz(1.025)), -5);	// entered at x = 1.85
+	EXPECT_EQ(m.logOdds(g.toIx(1.925), g.toIy(0.025), g.toIz(1.025)), 0);	// entered at x = 1.90
+	EXPECT_EQ(m.logOdds(g.toIx(1.975), g.toIy(0.025), g.toIz(1.025)), 0);
+	EXPECT_EQ(m.logOdds(g.toIx(2.025), g.toIy(0.025), g.toIz(1.025)), 14);
 }
 
 TEST(CLogOddsVoxelMap, OnePointPerVoxelPerTimeStep)

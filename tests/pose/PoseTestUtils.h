@@ -6,7 +6,7 @@
 #include <mrpt/obs/CRawlog.h>
 #include <mrpt/serialization/CArchive.h>
 
-#include <chrono>
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -121,7 +121,8 @@ inline std::string writeFastSimIni(const std::string& path)
 /** Runs lsm-sim on `scene` into `out_dir` (quiet); throws if it fails. Returns the rawlog path. */
 inline std::string simulate(const std::string& scene, const std::string& sim_ini, const std::string& out_dir, const std::string& name)
 {
-	const std::string cmd = std::string("\"") + LSM_SIM_BIN + "\" -q -s \"" + scene + "\" -c \"" + sim_ini + "\" -o \"" + out_dir + "\"";
+	// One OpenMP thread: on a loaded machine spinning OpenMP workers make lsm-sim 10-50x slower.
+	const std::string cmd = std::string("OMP_NUM_THREADS=1 \"") + LSM_SIM_BIN + "\" -q -s \"" + scene + "\" -c \"" + sim_ini + "\" -o \"" + out_dir + "\"";
 	if (std::system(cmd.c_str()) != 0) throw std::runtime_error("lsm-sim failed: " + cmd);
 	std::filesystem::remove_all(out_dir + "/" + name + "_Images");
 	return out_dir + "/" + name + ".rawlog";

@@ -36,8 +36,12 @@ void requireKnownKeys(const mrpt::config::CConfigFileBase& cfg, const std::strin
 {
 	std::vector<std::string> keys;
 	cfg.getAllKeys(section, keys);
-	for (const auto& k : keys)
+	for (auto k : keys)
+	{
+		// MRPT's CConfigFileMemory::write() with padding stores the padded name as the key.
+		k.erase(k.find_last_not_of(" \t") + 1);
 		if (std::find(known.begin(), known.end(), k) == known.end()) throwConfigError(section, k, "unknown key");
+	}
 }
 }  // namespace lsm
 

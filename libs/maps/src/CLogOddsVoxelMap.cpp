@@ -52,7 +52,7 @@ IMPLEMENTS_SERIALIZABLE(CLogOddsVoxelMap, CMetricMap, lsm)
 
 void CLogOddsVoxelMap::TInsertionOptions::loadFromConfigFile(const mrpt::config::CConfigFileBase& cfg, const std::string& section)
 {
-	requireKnownKeys(cfg, section, {"hit_prob", "miss_prob", "clamp_min_prob", "clamp_max_prob", "occupied_prob", "max_range_m", "decorrelate"});
+	requireKnownKeys(cfg, section, {"hit_prob", "miss_prob", "clamp_min_prob", "clamp_max_prob", "occupied_prob", "max_range_m", "decorrelate", "free_margin_m", "free_margin_rel"});
 	LSM_LOAD_PARAM(hit_prob);
 	LSM_LOAD_PARAM(miss_prob);
 	LSM_LOAD_PARAM(clamp_min_prob);
@@ -60,12 +60,16 @@ void CLogOddsVoxelMap::TInsertionOptions::loadFromConfigFile(const mrpt::config:
 	LSM_LOAD_PARAM(occupied_prob);
 	LSM_LOAD_PARAM(max_range_m);
 	LSM_LOAD_PARAM(decorrelate);
+	LSM_LOAD_PARAM(free_margin_m);
+	LSM_LOAD_PARAM(free_margin_rel);
 	requireInRange(section, "hit_prob", hit_prob, 0.51, 0.999);
 	requireInRange(section, "miss_prob", miss_prob, 0.001, 0.49);
 	requireInRange(section, "clamp_min_prob", clamp_min_prob, 0.001, 0.5);
 	requireInRange(section, "clamp_max_prob", clamp_max_prob, 0.5, 0.999);
 	requireInRange(section, "occupied_prob", occupied_prob, 0.5, clamp_max_prob);
 	requirePositive(section, "max_range_m", max_range_m);
+	requireInRange(section, "free_margin_m", free_margin_m, 0, 5);
+	requireInRange(section, "free_margin_rel", free_margin_rel, 0, 1);
 }
 
 void CLogOddsVoxelMap::TInsertionOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const
@@ -77,6 +81,8 @@ void CLogOddsVoxelMap::TInsertionOptions::saveToConfigFile(mrpt::config::CConfig
 	MRPT_SAVE_CONFIG_VAR_COMMENT(occupied_prob, "occupied above this probability");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(max_range_m, "ignore points farther than this [m]");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(decorrelate, "one point per voxel per time step");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(free_margin_m, "free space ends this far before a point [m]");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(free_margin_rel, "plus this fraction of the range");
 }
 
 mrpt::maps::CLogOddsGridMapLUT<int8_t>& CLogOddsVoxelMap::lut()

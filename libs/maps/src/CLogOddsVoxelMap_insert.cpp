@@ -30,7 +30,7 @@ double clipToBox(const double p[3], const double d[3], const double lo[3], const
 }
 }  // namespace
 
-void CLogOddsVoxelMap::castMisses(const mrpt::math::TPoint3D& from, int ex, int ey, int ez)
+void CLogOddsVoxelMap::castMisses(const mrpt::math::TPoint3D& from, int ex, int ey, int ez, double margin_m)
 {
 	const auto& g = geom_;
 	const double r = g.resolution_m;
@@ -56,10 +56,15 @@ void CLogOddsVoxelMap::castMisses(const mrpt::math::TPoint3D& from, int ex, int 
 		tMax[a] = std::abs(dir) > 1e-12 ? std::abs(boundary - p[a]) * inv : std::numeric_limits<double>::infinity();
 		tDelta[a] = r * inv;
 	}
-	// Parameters are in units of the full segment d; stop at the end voxel.
+	// Parameters are in units of the segment d, measured from the (clipped) start p. Stop at the
+	// end voxel, or at the first voxel entered beyond the free-space end (margin before the point).
 	const int target[3] = {ex, ey, ez};
+	const double full_len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+	const double t_stop = 1.0 - t0 - (full_len > 0 ? margin_m / full_len : 0.0);
+	double t_entry = 0.0;
 	for (int guard = 0; guard < n[0] + n[1] + n[2]; ++guard)
 	{
+		if (t_entry > t_stop) return;
 		if (idx[0] == target[0] && idx[1] == target[1] && idx[2] == target[2]) return;
 		const size_t v = g.linear(idx[0], idx[1], idx[2]);
 		if (stamp_[v] != step_)
@@ -68,7 +73,7 @@ void CLogOddsVoxelMap::castMisses(const mrpt::math::TPoint3D& from, int ex, int 
 			cells_[v] = static_cast<int8_t>(std::max<int>(clamp_min_, cells_[v] - miss_dec_));
 		}
 		const int a = tMax[0] < tMax[1] ? (tMax[0] < tMax[2] ? 0 : 2) : (tMax[1] < tMax[2] ? 1 : 2);
-		if (tMax[a] > 1.0) return;
+		t_entry = tMax[a];
 		idx[a] += step[a];
 		if (idx[a] < 0 || idx[a] >= n[a]) return;
 		tMax[a] += tDelta[a];
@@ -107,7 +112,12 @@ size_t CLogOddsVoxelMap::insertPointCloud(const std::vector<mrpt::math::TPoint3D
 			o = static_cast<int8_t>(std::clamp(std::lround(o + (off[a] - o) / w), -127L, 127L));
 		}
 	}
-	for (size_t h = 0; h < hit_voxels.size(); ++h) castMisses(s, hit_idx[3 * h], hit_idx[3 * h + 1], hit_idx[3 * h + 2]);
+	for (size_t h = 0; h < hit_voxels.size(); ++h)
+	{
+		const int ix = hit_idx[3 * h], iy = hit_idx[3 * h + 1], iz = hit_idx[3 * h + 2];
+		const double range = std::sqrt(std::pow(g.centreX(ix) - s.x, 2) + std::pow(g.centreY(iy) - s.y, 2) + std::pow(g.centreZ(iz) - s.z, 2));
+		castMisses(s, ix, iy, iz, insertionOptions.free_margin_m + insertionOptions.free_margin_rel * range);
+	}
 	for (size_t v : hit_voxels) cells_[v] = static_cast<int8_t>(std::min<int>(clamp_max_, cells_[v] + hit_inc_));
 	return hit_voxels.size();
 }

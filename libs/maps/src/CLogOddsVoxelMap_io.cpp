@@ -12,23 +12,25 @@
 
 namespace lsm
 {
-uint8_t CLogOddsVoxelMap::serializeGetVersion() const { return 0; }
+uint8_t CLogOddsVoxelMap::serializeGetVersion() const { return 1; }
 
 void CLogOddsVoxelMap::serializeTo(mrpt::serialization::CArchive& out) const
 {
 	out << geom_.nx << geom_.ny << geom_.nz << geom_.resolution_m << geom_.x0 << geom_.y0 << geom_.z0;
 	const auto& o = insertionOptions;
 	out << o.hit_prob << o.miss_prob << o.clamp_min_prob << o.clamp_max_prob << o.occupied_prob << o.max_range_m << o.decorrelate;
+	out << o.free_margin_m << o.free_margin_rel;  // v1
 	out << cells_ << hits_ << offsets_;
 	out << genericMapParams;
 }
 
 void CLogOddsVoxelMap::serializeFrom(mrpt::serialization::CArchive& in, uint8_t version)
 {
-	if (version != 0) MRPT_THROW_UNKNOWN_SERIALIZATION_VERSION(version);
+	if (version > 1) MRPT_THROW_UNKNOWN_SERIALIZATION_VERSION(version);
 	in >> geom_.nx >> geom_.ny >> geom_.nz >> geom_.resolution_m >> geom_.x0 >> geom_.y0 >> geom_.z0;
 	auto& o = insertionOptions;
 	in >> o.hit_prob >> o.miss_prob >> o.clamp_min_prob >> o.clamp_max_prob >> o.occupied_prob >> o.max_range_m >> o.decorrelate;
+	if (version >= 1) in >> o.free_margin_m >> o.free_margin_rel;
 	in >> cells_ >> hits_ >> offsets_;
 	in >> genericMapParams;
 	if (cells_.size() != geom_.count() || hits_.size() != geom_.count() || offsets_.size() != 3 * geom_.count())

@@ -1,6 +1,8 @@
 #include "lsm/sim/GroundTruth.h"
 
 #include <algorithm>
+
+#include "lsm/core/ParallelFor.h"
 #include <cmath>
 #include <deque>
 #include <limits>
@@ -66,9 +68,9 @@ void GroundTruthBuilder::computeLabels(const mrpt::poses::CPose2D& start)
 	const auto& g = map_.geom;
 	const size_t n = g.cellCount();
 	std::vector<std::vector<ColumnInterval>> cols(n);
-#pragma omp parallel for schedule(dynamic, 16)
-	for (int iy = 0; iy < g.height; ++iy)
+	parallelFor(g.height, [&](int iy) {
 		for (int ix = 0; ix < g.width; ++ix) cols[g.linear(ix, iy)] = column(ix, iy);
+	});
 
 	const double clearance = p_.robot_height_m + p_.clearance_margin_m;
 	auto traversable = [&](size_t c, size_t k) {

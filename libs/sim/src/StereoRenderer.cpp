@@ -1,6 +1,8 @@
 #include "lsm/sim/StereoRenderer.h"
 
 #include <algorithm>
+
+#include "lsm/core/ParallelFor.h"
 #include <array>
 #include <cmath>
 #include <limits>
@@ -73,8 +75,7 @@ RenderOutput StereoRenderer::render(const mrpt::poses::CPose3D& T_map_cam) const
 	const double pix = 1.0 / f_px_;
 	auto rayDir = [&](double c, double r) { return (Rm * Eigen::Vector3d((c - cx_) / f_px_, (r - cy_) / f_px_, 1.0)).normalized(); };
 	const float nan = std::numeric_limits<float>::quiet_NaN();
-#pragma omp parallel for schedule(dynamic, 4)
-	for (int r = 0; r < H; ++r)
+	parallelFor(H, [&](int r) {
 		for (int c = 0; c < W; ++c)
 		{
 			int id;
@@ -94,12 +95,12 @@ RenderOutput StereoRenderer::render(const mrpt::poses::CPose3D& T_map_cam) const
 				out.points_map.at<cv::Vec3f>(r, c) = cv::Vec3f(nan, nan, nan);
 			}
 		}
+	});
 	if (!p_.antialias) return out;
 	// Adaptive supersampling: pixels on a geometric edge or a strong contrast step.
 	const cv::Mat base = out.radiance.clone();
 	static const double off[4][2] = {{-0.375, -0.125}, {0.125, -0.375}, {0.375, 0.125}, {-0.125, 0.375}};
-#pragma omp parallel for schedule(dynamic, 4)
-	for (int r = 0; r < H; ++r)
+	parallelFor(H, [&](int r) {
 		for (int c = 0; c < W; ++c)
 		{
 			const int id = ids.at<int>(r, c);
@@ -122,6 +123,7 @@ RenderOutput StereoRenderer::render(const mrpt::poses::CPose3D& T_map_cam) const
 			acc *= 0.25f;
 			out.radiance.at<cv::Vec3f>(r, c) = cv::Vec3f(acc.x(), acc.y(), acc.z());
 		}
+	});
 	return out;
 }
 
@@ -158,9 +160,7 @@ cv::Mat StereoRenderer::develop(const cv::Mat& radiance, double gain, double bia
 	cv::Mat out(radiance.rows, radiance.cols, CV_8UC3);
 	const float sigma = static_cast<float>(p_.noise_sigma);
 	const auto& table = gaussTable();
-#pragma omp parallel for
-	for (int r = 0; r < radiance.rows; ++r)
-	{
+	parallelFor(radiance.rows, [&](int r) {
 		uint64_t s = noise_seed * 0x100000001b3ull + static_cast<uint64_t>(r);
 		for (int c = 0; c < radiance.cols; ++c)
 		{
@@ -173,7 +173,7 @@ cv::Mat StereoRenderer::develop(const cv::Mat& radiance, double gain, double bia
 				o[2 - k] = static_cast<uint8_t>(std::clamp(x, 0.0f, 255.0f));	// RGB -> BGR, rounded
 			}
 		}
-	}
+	});
 	return out;
 }
 }  // namespace lsm::sim

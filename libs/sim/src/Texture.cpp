@@ -103,11 +103,11 @@ float Texture::procedural(double u, double v, double fp) const
 	{
 		case TextureType::Flat: return 0.0f;
 		case TextureType::Concrete:
-			// Low-contrast mottling plus fine aggregate grain.
-			return 0.05f * fbm(u, v, 0.8, 4, fp, s) + 0.06f * fbm(u, v, 0.02, 3, fp, s + 7);
+			// Low-contrast mottling, mid-scale stains and aggregate (1-12 cm), fine grain.
+			return 0.04f * fbm(u, v, 0.8, 3, fp, s) + 0.09f * fbm(u, v, 0.12, 4, fp, s + 7) + 0.05f * fbm(u, v, 0.012, 2, fp, s + 13);
 		case TextureType::Asphalt:
 		{
-			float g = 0.12f * fbm(u, v, 0.012, 3, fp, s + 3) + 0.04f * fbm(u, v, 1.0, 3, fp, s);
+			float g = 0.12f * fbm(u, v, 0.012, 3, fp, s + 3) + 0.06f * fbm(u, v, 0.08, 3, fp, s + 5) + 0.04f * fbm(u, v, 1.0, 3, fp, s);
 			if (bandWeight(0.01, fp) > 0 && hashUnit(static_cast<int32_t>(std::floor(u / 0.006)), static_cast<int32_t>(std::floor(v / 0.006)), s + 9) > 0.93f)
 				g += 0.25f * bandWeight(0.01, fp);	// light aggregate stones
 			return g;
@@ -119,7 +119,7 @@ float Texture::procedural(double u, double v, double fp) const
 			const double grout = 0.012 / ts;
 			const float tile = 0.05f * hashUnit(static_cast<int32_t>(std::floor(u / ts)), static_cast<int32_t>(std::floor(v / ts)), s);
 			const float line = (fu < grout || fv < grout) ? -0.25f * bandWeight(0.024, fp) : 0.0f;
-			return tile + line + 0.04f * fbm(u, v, 0.05, 3, fp, s + 5);
+			return tile + line + 0.06f * fbm(u, v, 0.1, 4, fp, s + 5);
 		}
 		case TextureType::Grass: return 0.22f * fbm(u, v, 0.03, 3, fp, s) + 0.10f * fbm(u, v, 0.4, 3, fp, s + 11);
 		case TextureType::Wood:
@@ -129,7 +129,7 @@ float Texture::procedural(double u, double v, double fp) const
 			return 0.08f * grain * bandWeight(0.04, fp) + 0.06f * hashUnit(static_cast<int32_t>(plank), 0, s + 1) +
 				0.03f * fbm(u, v, 0.05, 2, fp, s + 2);
 		}
-		case TextureType::Wall: return 0.015f * fbm(u, v, 0.5, 3, fp, s) + 0.012f * fbm(u, v, 0.01, 2, fp, s + 4);
+		case TextureType::Wall: return 0.015f * fbm(u, v, 0.5, 3, fp, s) + 0.02f * fbm(u, v, 0.15, 4, fp, s + 4);
 		case TextureType::Image: return 0.0f;
 	}
 	return 0.0f;

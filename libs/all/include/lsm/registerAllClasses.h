@@ -9,6 +9,8 @@
 #include "lsm/safety/register.h"
 #include "lsm/sim/register.h"
 #include "lsm/stereo/register.h"
+#include "lsm/pose/register.h"
+#include "lsm/pipeline/register.h"
 
 namespace lsm
 {
@@ -17,6 +19,8 @@ inline void registerAllClasses()
 	registerAllClasses_lsm_core();
 	registerAllClasses_lsm_sim();
 	registerAllClasses_lsm_stereo();
+	registerAllClasses_lsm_pose();
+	registerAllClasses_lsm_pipeline();
 	registerAllClasses_lsm_eval();
 	registerAllClasses_lsm_maps();
 	registerAllClasses_lsm_safety();

@@ -58,6 +58,11 @@ class CLogOddsVoxelMap : public mrpt::maps::CMetricMap
 		double clamp_max_prob = 0.97;  //!< upper clamp
 		double occupied_prob = 0.80;  //!< voxels above this probability are occupied
 		double max_range_m = 8.0;  //!< points farther from the sensor are ignored [m]
+		/** Free space ends this far before each point: free_margin_m + free_margin_rel * range [m].
+		 * Stereo depth error grows with range, and a ray that grazes the floor would otherwise
+		 * clear the floor voxels just in front of its own end point. 0 + 0 = the plain rule. */
+		double free_margin_m = 0.10;
+		double free_margin_rel = 0.03;
 		bool decorrelate = true;  //!< one point per voxel per time step (paper's rule)
 
 		void loadFromConfigFile(const mrpt::config::CConfigFileBase& cfg, const std::string& section) override;
@@ -109,7 +114,7 @@ class CLogOddsVoxelMap : public mrpt::maps::CMetricMap
 
    private:
 	void updateThresholds();
-	void castMisses(const mrpt::math::TPoint3D& from, int ex, int ey, int ez);
+	void castMisses(const mrpt::math::TPoint3D& from, int ex, int ey, int ez, double margin_m);
 
 	VoxelGridGeometry geom_;
 	std::vector<int8_t> cells_;

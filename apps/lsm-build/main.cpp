@@ -1,0 +1,34 @@
+// lsm-build: rawlog + config -> local safety map, 3D model, timings, optional evaluation.
+#include <mrpt/3rdparty/tclap/CmdLine.h>
+#include <mrpt/core/exceptions.h>
+
+#include <iostream>
+
+#include "lsm/pipeline/BuildApp.h"
+#include "lsm/registerAllClasses.h"
+
+int main(int argc, char** argv)
+{
+	try
+	{
+		lsm::registerAllClasses();
+		TCLAP::CmdLine cmd("lsm-build: builds the local safety map of a rawlog (stereo + laser + odometry)", ' ', "0.1");
+		TCLAP::ValueArg<std::string> rawlog("r", "rawlog", "input rawlog (images in <name>_Images/ beside it)", true, "", "FILE", cmd);
+		TCLAP::ValueArg<std::string> config("c", "config", "pipeline configuration (.ini)", false, LSM_DEFAULT_BUILD_INI, "FILE", cmd);
+		TCLAP::ValueArg<std::string> out("o", "out", "output folder", true, "", "DIR", cmd);
+		TCLAP::ValueArg<std::string> gt("g", "gt", "ground-truth folder (lsm-sim's gt/): prints Table II", false, "", "DIR", cmd);
+		TCLAP::ValueArg<std::string> frames("f", "frames", "stereo frames A:B to process (B exclusive)", false, "", "A:B", cmd);
+		TCLAP::ValueArg<std::string> method("m", "method", "stereo method (overrides [build] method): cs", false, "", "NAME", cmd);
+		TCLAP::SwitchArg overlays("", "overlays", "write per-frame label overlays into <out>/overlays/", cmd);
+		TCLAP::SwitchArg quiet("q", "quiet", "no progress lines", cmd);
+		cmd.parse(argc, argv);
+		return lsm::pipeline::runBuildApp({rawlog.getValue(), config.getValue(), out.getValue(), gt.getValue(), frames.getValue(), method.getValue(),
+										   overlays.getValue(), quiet.getValue()},
+										  std::cout, std::cerr);
+	}
+	catch (const std::exception& e)
+	{
+		std::cerr << "lsm-build: error: " << mrpt::exception_to_str(e) << std::endl;
+		return 1;
+	}
+}

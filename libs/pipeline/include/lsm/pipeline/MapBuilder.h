@@ -1,0 +1,140 @@
+#pragma once
+/** @file MapBuilder.h
+ * The per-frame pipeline of DESIGN §3, the same offline (rawlog) and live (sensors):
+ *  1. pose for the frame's timestamp (lsm::pose::PoseEstimator: ICP-SLAM on the laser, odometry,
+ *     or a trajectory file);
+ *  2. rectify if needed, disparity (a lsm::stereo::DisparityAlgorithm), 3D points in the map frame;
+ *  3. insertion into the log-odds voxel map (CLogOddsVoxelMap, a local window that follows the robot);
+ *  4. (motion cue: a later issue);
+ *  5. the 2009 safety analysis of the window, merged into the run's CSafetyGridMap.
+ * Stereo frames wait until the pose source has data at or after their timestamp, so poses are
+ * interpolated, never guessed. Per-stage timings are kept. Not thread-safe.
+ *
+ * Configuration (one .ini, e.g. config/build-cs.ini): [build], [pose] (+ its sections),
+ * [stereo_rectify], [stereo_cs], [stereo_points], [MetricMaps] (a CMultiMetricMap block that
+ * must hold one CLogOddsVoxelMap and one CSafetyGridMap), [safety]. Every section rejects
+ * unknown keys, naming section and key.
+ */
+#include <mrpt/config/CLoadableOptions.h>
+#include <mrpt/math/TPoint3D.h>
+#include <mrpt/obs/CObservation.h>
+
+#include <opencv2/core.hpp>
+
+#include <deque>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "lsm/core/SafetyMapFiles.h"
+#include "lsm/core/Trajectory.h"
+#include "lsm/pipeline/StageTimer.h"
+
+namespace mrpt::obs
+{
+class CObservationStereoImages;
+}
+namespace lsm
+{
+class CLogOddsVoxelMap;
+class CSafetyGridMap;
+}  // namespace lsm
+namespace lsm::pose
+{
+class PoseEstimator;
+}
+
+namespace lsm::pipeline
+{
+/** A frame-level input error (bad calibration, image size mismatch); what() names the frame. */
+struct FrameError : std::runtime_error
+{
+	using std::runtime_error::runtime_error;
+};
+
+class MapBuilder
+{
+   public:
+	/** [build] section. */
+	struct Parameters : mrpt::config::CLoadableOptions
+	{
+		std::string method = "cs";	//!< stereo method: cs (correlation stereo); later ss, md, cs+md, ss+md
+		std::string stereo_label;  //!< sensorLabel of the stereo observations to use; empty = any
+		int first_frame = 0;  //!< stereo frames before this are skipped
+		int last_frame = -1;  //!< and from this on (-1 = to the end)
+		int safety_every_n = 1;	 //!< run the safety analysis every n-th frame (and at the end)
+		double pose_wait_s = 1.0;  //!< a frame waits this long for later pose data, then is dropped [s]
+		double window_ahead_m = 2.5;  //!< the local window's centre lies this far ahead of the robot [m]
+
+		void loadFromConfigFile(const mrpt::config::CConfigFileBase& cfg, const std::string& section) override;
+		void saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const override;
+	};
+
+	/** Per-frame callback (frame index, stereo timestamp [s], robot pose), e.g. for progress. */
+	using FrameCallback = std::function<void(int frame, double t, const mrpt::poses::CPose3D& T_map_robot)>;
+
+	/** Loads every section; throws lsm::ConfigError naming section and key. */
+	explicit MapBuilder(const mrpt::config::CConfigFileBase& cfg);
+	~MapBuilder();
+
+	/** Feeds one observation in time order. Throws FrameError for a stereo frame with bad input. */
+	void process(const mrpt::obs::CObservation::Ptr& obs);
+	/** Processes the frames still waiting for a pose (end of the run). */
+	void finish();
+	void setFrameCallback(FrameCallback cb) { on_frame_ = std::move(cb); }
+	/** Writes overlays/NNNNNN_labels.png (label code per left pixel, 0 = unknown) and
+	 * NNNNNN_overlay.jpg (hazards tinted) for every processed frame into `dir` (empty = off). */
+	void setOverlayDir(const std::string& dir) { overlay_dir_ = dir; }
+
+	/** @name Results @{ */
+	const CSafetyGridMap& safetyMap() const { return *safety_; }
+	const CLogOddsVoxelMap& voxelMap() const { return *voxels_; }
+	/** The last local window's labels (empty before the first analysis). */
+	const SafetyMapData& localMap() const { return local_; }
+	/** The pose used for every processed stereo frame. */
+	const TimedPoses& framePoses() const { return frame_poses_; }
+	const pose::PoseEstimator& poseEstimator() const { return *pose_; }
+	const StageTimer& timer() const { return timer_; }
+	int stereoFramesSeen() const { return stereo_seen_; }
+	int framesProcessed() const { return static_cast<int>(frame_poses_.size()); }
+	int framesWithoutPose() const { return frames_no_pose_; }
+	/** Mean share of left pixels with a valid disparity, and mean 3D points per frame. */
+	double meanValidDisparity() const { return frame_poses_.empty() ? 0 : sum_valid_ / frame_poses_.size(); }
+	double meanPointsPerFrame() const { return frame_poses_.empty() ? 0 : sum_points_ / frame_poses_.size(); }
+	const Parameters& parameters() const { return p_; }
+	/** @} */
+
+	/** Writes every file of DESIGN §2 into `dir` (and the last window under dir/local/). */
+	void writeOutputs(const std::string& dir) const;
+
+   private:
+	struct Pending
+	{
+		std::shared_ptr<mrpt::obs::CObservationStereoImages> obs;
+		int frame;
+		double t;
+	};
+	void flushPending(bool final);
+	void processFrame(const Pending& f, const mrpt::poses::CPose3D& T_map_robot);
+	void runSafety(const mrpt::poses::CPose3D& T_map_robot, int frame);
+	void writeOverlay(int frame, const cv::Mat& left_bgr, const std::vector<mrpt::math::TPoint3Df>& points_map, const std::vector<int32_t>& pixels) const;
+
+	struct Impl;
+	std::unique_ptr<Impl> impl_;
+	Parameters p_;
+	std::unique_ptr<pose::PoseEstimator> pose_;
+	std::shared_ptr<CLogOddsVoxelMap> voxels_;
+	std::shared_ptr<CSafetyGridMap> safety_;
+	SafetyMapData local_;
+	std::deque<Pending> pending_;
+	TimedPoses frame_poses_;
+	StageTimer timer_;
+	FrameCallback on_frame_;
+	std::string overlay_dir_;
+	int stereo_seen_ = 0, frames_no_pose_ = 0, since_safety_ = 0;
+	double last_obs_t_ = 0, sum_valid_ = 0, sum_points_ = 0;
+	mrpt::poses::CPose3D last_pose_;
+};
+
+}  // namespace lsm::pipeline

@@ -1,0 +1,109 @@
+#include "lsm/pipeline/MapBuilder.h"
+
+#include <mrpt/config/CConfigFileBase.h>
+#include <mrpt/obs/CObservationStereoImages.h>
+
+#include "MapBuilderImpl.h"
+#include "lsm/core/Params.h"
+#include "lsm/maps/CLogOddsVoxelMap.h"
+#include "lsm/maps/CSafetyGridMap.h"
+#include "lsm/pose/PoseEstimator.h"
+
+namespace lsm::pipeline
+{
+void MapBuilder::Parameters::loadFromConfigFile(const mrpt::config::CConfigFileBase& cfg, const std::string& section)
+{
+	requireKnownKeys(cfg, section, {"method", "stereo_label", "first_frame", "last_frame", "safety_every_n", "pose_wait_s", "window_ahead_m"});
+	LSM_LOAD_PARAM(method);
+	LSM_LOAD_PARAM(stereo_label);
+	LSM_LOAD_PARAM(first_frame);
+	LSM_LOAD_PARAM(last_frame);
+	LSM_LOAD_PARAM(safety_every_n);
+	LSM_LOAD_PARAM(pose_wait_s);
+	LSM_LOAD_PARAM(window_ahead_m);
+	if (method != "cs") throwConfigError(section, "method", "unknown method '" + method + "' (available: cs)");
+	requireInRange(section, "first_frame", first_frame, 0, 1e9);
+	requireInRange(section, "last_frame", last_frame, -1, 1e9);
+	requireInRange(section, "safety_every_n", safety_every_n, 1, 1000);
+	requireInRange(section, "pose_wait_s", pose_wait_s, 0.0, 60.0);
+	requireInRange(section, "window_ahead_m", window_ahead_m, -100.0, 100.0);
+}
+
+void MapBuilder::Parameters::saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const
+{
+	MRPT_SAVE_CONFIG_VAR_COMMENT(method, "stereo method: cs");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(stereo_label, "sensorLabel of the stereo camera (empty = any)");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(first_frame, "first stereo frame processed");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(last_frame, "stop before this stereo frame (-1 = end)");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(safety_every_n, "safety analysis every n-th frame");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(pose_wait_s, "how long a frame waits for pose data [s]");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(window_ahead_m, "local window centre ahead of the robot [m]");
+}
+
+MapBuilder::MapBuilder(const mrpt::config::CConfigFileBase& cfg) : impl_(std::make_unique<Impl>())
+{
+	p_.loadFromConfigFile(cfg, "build");
+	pose::PoseEstimator::Parameters pp;
+	pp.loadFromConfigFile(cfg, "pose");
+	pose_ = std::make_unique<pose::PoseEstimator>(pp);
+	stereo::StereoRectifier::Parameters rp;
+	rp.loadFromConfigFile(cfg, "stereo_rectify");
+	impl_->rectifier = stereo::StereoRectifier(rp);
+	impl_->disparity = stereo::createDisparityAlgorithm(cfg, "stereo_cs");
+	stereo::DisparityToPoints::Parameters dp;
+	dp.loadFromConfigFile(cfg, "stereo_points");
+	impl_->to_points = std::make_unique<stereo::DisparityToPoints>(dp);
+	impl_->analyzer.params.loadFromConfigFile(cfg, "safety");
+	mrpt::maps::TSetOfMetricMapInitializers init;
+	init.loadFromConfigFile(cfg, "MetricMaps");
+	impl_->maps.setListOfMaps(init);
+	voxels_ = impl_->maps.mapByClass<CLogOddsVoxelMap>();
+	safety_ = impl_->maps.mapByClass<CSafetyGridMap>();
+	if (!voxels_) throwConfigError("MetricMaps", "logOddsVoxelMap_count", "the map block must hold one lsm::CLogOddsVoxelMap");
+	if (!safety_) throwConfigError("MetricMaps", "safetyGridMap_count", "the map block must hold one lsm::CSafetyGridMap");
+}
+
+MapBuilder::~MapBuilder() = default;
+
+void MapBuilder::process(const mrpt::obs::CObservation::Ptr& obs)
+{
+	if (!obs) return;
+	last_obs_t_ = std::max(last_obs_t_, mrpt::Clock::toDouble(obs->timestamp));
+	if (auto st = std::dynamic_pointer_cast<mrpt::obs::CObservationStereoImages>(obs))
+	{
+		if (!p_.stereo_label.empty() && st->sensorLabel != p_.stereo_label) return;
+		const int frame = stereo_seen_++;
+		if (frame < p_.first_frame || (p_.last_frame >= 0 && frame >= p_.last_frame)) return;
+		pending_.push_back({st, frame, mrpt::Clock::toDouble(st->timestamp)});
+	}
+	else
+		pose_->process(obs);
+	flushPending(false);
+}
+
+void MapBuilder::finish()
+{
+	flushPending(true);
+	if (frame_poses_.empty()) return;
+	if (since_safety_ > 0) runSafety(last_pose_, frame_poses_.size() - 1);
+}
+
+void MapBuilder::flushPending(bool final)
+{
+	while (!pending_.empty())
+	{
+		const Pending f = pending_.front();
+		const auto& traj = pose_->trajectory();
+		const bool later_data = !traj.empty() && traj.back().t >= f.t;
+		if (!later_data && !final && last_obs_t_ - f.t < p_.pose_wait_s) return;	// wait for the pose source
+		pending_.pop_front();
+		const auto pose = pose_->poseAt(f.t);
+		if (!pose)
+		{
+			++frames_no_pose_;
+			continue;
+		}
+		processFrame(f, *pose);
+	}
+}
+}  // namespace lsm::pipeline

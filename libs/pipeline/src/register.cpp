@@ -1,0 +1,6 @@
+#include "lsm/pipeline/register.h"
+
+namespace lsm
+{
+void registerAllClasses_lsm_pipeline() {}
+}  // namespace lsm
