@@ -25,6 +25,7 @@ class Analysis
 	void referenceHeights(double z_ground);
 	void label();
 	void dropEdges();
+	void removeSmallPatches(Label l, int min_cells);
 	int relabelComponents(const std::vector<int>& key);
 
 	const ColumnSurfaces& cols_;

@@ -31,6 +31,8 @@ SafetyAnalysis Analysis::run(double rx, double ry, double z_ground)
 	reachability(rx, ry, z_ground);
 	referenceHeights(z_ground);
 	label();
+	removeSmallPatches(Label::BelowGround, p_.min_below_cells);
+	removeSmallPatches(Label::AboveGround, p_.min_above_cells);
 	dropEdges();
 	out_.regions = regions_;
 	return std::move(out_);
@@ -130,11 +132,38 @@ void Analysis::label()
 		{
 			const double dh = top->z_top - ref;
 			const bool steep = r >= 0 && !regions_[r].traversable;
-			l = dh > level_tol || (steep && dh >= -level_tol) ? Label::AboveGround : dh < -level_tol ? Label::BelowGround : Label::Ground;
+			// Raised beyond the level tolerance: ABOVE; lower than drop_min (the 2008 ground band):
+			// BELOW; in between: level ground cut off from the robot (or stereo noise at range).
+			l = dh > level_tol || (steep && dh >= -level_tol) ? Label::AboveGround : dh < -p_.drop_min_m ? Label::BelowGround : Label::Ground;
 		}
 		m.labels[c] = code(l);
 		if (top) m.height_m[c] = top->z_top;
 		if (r >= 0) m.slope_deg[c] = static_cast<float>(regions_[r].slope_deg);
+	}
+}
+
+void Analysis::removeSmallPatches(Label l, int min_cells)
+{
+	auto& m = out_.map;
+	std::vector<char> seen(g_.cellCount(), 0);
+	for (size_t s = 0; s < g_.cellCount(); ++s)
+	{
+		if (seen[s] || m.labels[s] != code(l)) continue;
+		std::vector<size_t> comp{s};
+		seen[s] = 1;
+		for (size_t k = 0; k < comp.size(); ++k)
+		{
+			const int x = static_cast<int>(comp[k] % g_.width), y = static_cast<int>(comp[k] / g_.width);
+			for (int dy = -1; dy <= 1; ++dy)
+				for (int dx = -1; dx <= 1; ++dx)
+				{
+					if (!g_.contains(x + dx, y + dy)) continue;
+					const size_t nc = g_.linear(x + dx, y + dy);
+					if (!seen[nc] && m.labels[nc] == code(l)) seen[nc] = 1, comp.push_back(nc);
+				}
+		}
+		if (static_cast<int>(comp.size()) >= min_cells) continue;
+		for (size_t c : comp) m.labels[c] = code(Label::Unknown);
 	}
 }
 

@@ -8,11 +8,12 @@ namespace lsm::safety
 void SafetyAnalyzer::Parameters::loadFromConfigFile(const mrpt::config::CConfigFileBase& cfg, const std::string& section)
 {
 	requireKnownKeys(cfg, section,
-					 {"robot_height_m", "clearance_margin_m", "max_step_m", "max_slope_deg", "level_slope_deg", "obstacle_min_height_m", "drop_min_m",
-					  "drop_search_m", "gap_bridge_m", "min_region_cells", "slope_window_cells", "start_radius_m"});
+					 {"robot_height_m", "clearance_margin_m", "max_step_m", "segment_step_m", "max_slope_deg", "level_slope_deg", "obstacle_min_height_m", "drop_min_m",
+					  "drop_search_m", "gap_bridge_m", "min_region_cells", "min_below_cells", "min_above_cells", "slope_window_cells", "start_radius_m"});
 	LSM_LOAD_PARAM(robot_height_m);
 	LSM_LOAD_PARAM(clearance_margin_m);
 	LSM_LOAD_PARAM(max_step_m);
+	LSM_LOAD_PARAM(segment_step_m);
 	LSM_LOAD_PARAM(max_slope_deg);
 	LSM_LOAD_PARAM(level_slope_deg);
 	LSM_LOAD_PARAM(obstacle_min_height_m);
@@ -20,11 +21,14 @@ void SafetyAnalyzer::Parameters::loadFromConfigFile(const mrpt::config::CConfigF
 	LSM_LOAD_PARAM(drop_search_m);
 	LSM_LOAD_PARAM(gap_bridge_m);
 	LSM_LOAD_PARAM(min_region_cells);
+	LSM_LOAD_PARAM(min_below_cells);
+	LSM_LOAD_PARAM(min_above_cells);
 	LSM_LOAD_PARAM(slope_window_cells);
 	LSM_LOAD_PARAM(start_radius_m);
 	requirePositive(section, "robot_height_m", robot_height_m);
 	requireInRange(section, "clearance_margin_m", clearance_margin_m, 0, 2);
 	requireInRange(section, "max_step_m", max_step_m, 0.001, 0.5);
+	requireInRange(section, "segment_step_m", segment_step_m, 0.001, 0.5);
 	requireInRange(section, "max_slope_deg", max_slope_deg, 0, 60);
 	requireInRange(section, "level_slope_deg", level_slope_deg, 0, max_slope_deg);
 	requirePositive(section, "obstacle_min_height_m", obstacle_min_height_m);
@@ -32,6 +36,8 @@ void SafetyAnalyzer::Parameters::loadFromConfigFile(const mrpt::config::CConfigF
 	requireInRange(section, "drop_search_m", drop_search_m, 0, 5);
 	requireInRange(section, "gap_bridge_m", gap_bridge_m, 0, 2);
 	requireInRange(section, "min_region_cells", min_region_cells, 1, 100000);
+	requireInRange(section, "min_below_cells", min_below_cells, 1, 100000);
+	requireInRange(section, "min_above_cells", min_above_cells, 1, 100000);
 	requireInRange(section, "slope_window_cells", slope_window_cells, 1, 10);
 	requireInRange(section, "start_radius_m", start_radius_m, 0.1, 20);
 }
@@ -41,6 +47,7 @@ void SafetyAnalyzer::Parameters::saveToConfigFile(mrpt::config::CConfigFileBase&
 	MRPT_SAVE_CONFIG_VAR_COMMENT(robot_height_m, "robot height [m]");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(clearance_margin_m, "clearance above robot height [m]");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(max_step_m, "largest traversable height step [m]");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(segment_step_m, "neighbours closer in height join one region [m]");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(max_slope_deg, "steepest traversable incline [deg]");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(level_slope_deg, "level ground below this slope [deg]");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(obstacle_min_height_m, "ABOVE_GROUND this far above the reachable surface [m]");
@@ -48,6 +55,8 @@ void SafetyAnalyzer::Parameters::saveToConfigFile(mrpt::config::CConfigFileBase&
 	MRPT_SAVE_CONFIG_VAR_COMMENT(drop_search_m, "search across unobserved cells for a lower surface [m]");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(gap_bridge_m, "regions this close across unobserved cells are neighbours [m]");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(min_region_cells, "smallest region that stands on its own [cells]");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(min_below_cells, "smaller BELOW_GROUND patches become UNKNOWN [cells]");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(min_above_cells, "smaller ABOVE_GROUND patches become UNKNOWN [cells]");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(slope_window_cells, "half-size of the local slope window [cells]");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(start_radius_m, "start regions within this radius of the robot [m]");
 }

@@ -1,6 +1,7 @@
 // Step 2 of the safety analysis: regions of equal height, split by slope, least-squares planes.
 #include <Eigen/Dense>
 #include <cmath>
+#include <algorithm>
 #include <deque>
 #include <limits>
 
@@ -19,19 +20,39 @@ Analysis::Analysis(const ColumnSurfaces& cols, const SafetyAnalyzer::Parameters&
 void Analysis::chooseSurfaces()
 {
 	const double clearance = p_.robot_height_m + p_.clearance_margin_m;
-	h_.assign(g_.cellCount(), kNaN);
+	std::vector<float> raw(g_.cellCount(), kNaN);
 	for (size_t c = 0; c < g_.cellCount(); ++c)
 		for (const auto& s : cols_.columns[c])
 			if (s.gap_above >= clearance)
 			{
-				h_[c] = s.z_top;
+				raw[c] = s.z_top;
 				break;
 			}
+	// 3x3 median over the observed neighbours within segment_step_m of the cell: removes stereo
+	// height noise, keeps steps (cells across a step are not in each other's median).
+	h_ = raw;
+	std::vector<float> win;
+	for (int y = 0; y < g_.height; ++y)
+		for (int x = 0; x < g_.width; ++x)
+		{
+			const size_t c = g_.linear(x, y);
+			if (std::isnan(raw[c])) continue;
+			win.clear();
+			for (int dy = -1; dy <= 1; ++dy)
+				for (int dx = -1; dx <= 1; ++dx)
+				{
+					if (!g_.contains(x + dx, y + dy)) continue;
+					const float v = raw[g_.linear(x + dx, y + dy)];
+					if (!std::isnan(v) && std::abs(v - raw[c]) <= p_.segment_step_m) win.push_back(v);
+				}
+			std::nth_element(win.begin(), win.begin() + win.size() / 2, win.end());
+			h_[c] = win[win.size() / 2];
+		}
 }
 
 int Analysis::relabelComponents(const std::vector<int>& key)
 {
-	// Connected components (4-neighbours) of cells with equal key, joined through steps <= max_step.
+	// Connected components (4-neighbours) of cells with equal key, joined through steps <= segment_step_m.
 	std::vector<int> comp(g_.cellCount(), -1);
 	int n = 0;
 	for (int sy = 0; sy < g_.height; ++sy)
@@ -51,7 +72,7 @@ int Analysis::relabelComponents(const std::vector<int>& key)
 					const int nx = x + kDx[d], ny = y + kDy[d];
 					if (!g_.contains(nx, ny)) continue;
 					const size_t nc = g_.linear(nx, ny);
-					if (comp[nc] >= 0 || std::isnan(h_[nc]) || key[nc] != key[c] || std::abs(h_[nc] - h_[c]) > p_.max_step_m) continue;
+					if (comp[nc] >= 0 || std::isnan(h_[nc]) || key[nc] != key[c] || std::abs(h_[nc] - h_[c]) > p_.segment_step_m) continue;
 					comp[nc] = n;
 					q.emplace_back(nx, ny);
 				}
@@ -103,15 +124,41 @@ void Analysis::localSlopes(std::vector<float>& slope) const
 
 void Analysis::splitBySlope(const std::vector<float>& slope)
 {
-	// key = coarse region * 4 + slope class (0 level, 1 incline, 2 steep, 3 unknown slope)
+	// Slope class per cell: 0 level, 1 traversable incline, 2 steep; noisy local slopes are
+	// cleaned by a 3x3 majority vote within the coarse region (two passes), so a ramp does not
+	// break into terraces where single cells cross a class boundary.
+	const int n = static_cast<int>(g_.cellCount());
+	std::vector<int> cls(n, -1);
+	for (int c = 0; c < n; ++c)
+	{
+		if (region_[c] < 0 || std::isnan(slope[c])) continue;
+		const float s = slope[c];
+		cls[c] = s < p_.level_slope_deg ? 0 : s <= p_.max_slope_deg ? 1 : 2;
+	}
+	for (int pass = 0; pass < 2; ++pass)
+	{
+		std::vector<int> next = cls;
+		for (int y = 0; y < g_.height; ++y)
+			for (int x = 0; x < g_.width; ++x)
+			{
+				const size_t c = g_.linear(x, y);
+				if (region_[c] < 0) continue;
+				int votes[3] = {0, 0, 0};
+				for (int dy = -1; dy <= 1; ++dy)
+					for (int dx = -1; dx <= 1; ++dx)
+					{
+						if (!g_.contains(x + dx, y + dy)) continue;
+						const size_t nc = g_.linear(x + dx, y + dy);
+						if (region_[nc] == region_[c] && cls[nc] >= 0) ++votes[cls[nc]];
+					}
+				const int best = static_cast<int>(std::max_element(votes, votes + 3) - votes);
+				if (votes[best] > 0) next[c] = best;
+			}
+		cls.swap(next);
+	}
 	std::vector<int> key(g_.cellCount(), -1);
 	for (size_t c = 0; c < g_.cellCount(); ++c)
-	{
-		if (region_[c] < 0) continue;
-		const float s = slope[c];
-		const int cls = std::isnan(s) ? 3 : s < p_.level_slope_deg ? 0 : s <= p_.max_slope_deg ? 1 : 2;
-		key[c] = region_[c] * 4 + cls;
-	}
+		if (region_[c] >= 0) key[c] = region_[c] * 4 + (cls[c] < 0 ? 3 : cls[c]);
 	relabelComponents(key);
 }
 }  // namespace lsm::safety::detail

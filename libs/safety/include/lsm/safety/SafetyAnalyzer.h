@@ -11,7 +11,8 @@
  *     reachable -> GROUND (slope = its plane's), solid 0.10 m above the neighbouring reachable
  *     surface up to robot height -> ABOVE_GROUND, lower -> BELOW_GROUND, reachable cells along a
  *     drop (including a drop seen across the unobserved strip an occluding lip leaves) ->
- *     DROP_OFF_EDGE, no evidence -> UNKNOWN.
+ *     DROP_OFF_EDGE, no evidence -> UNKNOWN; isolated hazard patches smaller than
+ *     min_below_cells / min_above_cells are stereo noise and become UNKNOWN.
  * Stateless apart from its parameters; thread-compatible.
  */
 #include <mrpt/config/CLoadableOptions.h>
@@ -55,6 +56,7 @@ class SafetyAnalyzer
 		double robot_height_m = 1.4;
 		double clearance_margin_m = 0.1;
 		double max_step_m = 0.03;  //!< traversable height step [m]
+		double segment_step_m = 0.04;  //!< neighbours closer in height join one region (stereo noise) [m]
 		double max_slope_deg = 10.0;  //!< traversable incline [deg]
 		double level_slope_deg = 3.0;  //!< below this a surface is level ground
 		double obstacle_min_height_m = 0.10;
@@ -62,6 +64,8 @@ class SafetyAnalyzer
 		double drop_search_m = 0.6;	 //!< look this far across unobserved cells for a lower surface [m]
 		double gap_bridge_m = 0.15;	 //!< regions this close (across unobserved cells) are neighbours [m]
 		int min_region_cells = 6;  //!< smaller regions do not become ground on their own
+		int min_below_cells = 12;  //!< smaller BELOW_GROUND patches are noise (stereo outliers beyond the floor) -> UNKNOWN
+		int min_above_cells = 3;  //!< smaller ABOVE_GROUND patches are noise -> UNKNOWN
 		int slope_window_cells = 2;	 //!< half-size of the local slope window [cells]
 		double start_radius_m = 3.0;  //!< regions at the robot's height within this radius start reachability
 
