@@ -191,7 +191,7 @@ void writeSafetyMapPng(const std::string& path, const SafetyMapData& m, const st
 			const size_t i = g.linear(ix, iy);
 			const Label l = static_cast<Label>(m.labels[i]);
 			Rgb c = labelColour(l);
-			if (l == Label::Ground && !m.slope_deg.empty() && std::isfinite(m.slope_deg[i]) && m.slope_deg[i] > 1.0f)
+			if (l == Label::Ground && !m.slope_deg.empty() && std::isfinite(m.slope_deg[i]) && m.slope_deg[i] >= 3.0f)
 			{
 				// Ramps: tint towards amber, stronger with slope (full at 15 deg).
 				const float t = std::min(1.0f, m.slope_deg[i] / 15.0f);

@@ -3,6 +3,9 @@
 #include <mrpt/config/CConfigFileBase.h>
 #include <mrpt/obs/CObservationStereoImages.h>
 
+#include <exception>
+#include <optional>
+
 #include "MapBuilderImpl.h"
 #include "lsm/core/Params.h"
 #include "lsm/maps/CLogOddsVoxelMap.h"
@@ -11,6 +14,27 @@
 
 namespace lsm::pipeline
 {
+namespace
+{
+/** The message of the ConfigError `e` is or holds (std::nested_exception), if any. */
+std::optional<std::string> nestedConfigError(const std::exception& e)
+{
+	if (dynamic_cast<const ConfigError*>(&e)) return std::string(e.what());
+	try
+	{
+		std::rethrow_if_nested(e);
+	}
+	catch (const std::exception& inner)
+	{
+		return nestedConfigError(inner);
+	}
+	catch (...)
+	{
+	}
+	return std::nullopt;
+}
+}  // namespace
+
 void MapBuilder::Parameters::loadFromConfigFile(const mrpt::config::CConfigFileBase& cfg, const std::string& section)
 {
 	requireKnownKeys(cfg, section, {"method", "stereo_label", "first_frame", "last_frame", "safety_every_n", "pose_wait_s", "window_ahead_m"});
@@ -54,9 +78,19 @@ MapBuilder::MapBuilder(const mrpt::config::CConfigFileBase& cfg) : impl_(std::ma
 	dp.loadFromConfigFile(cfg, "stereo_points");
 	impl_->to_points = std::make_unique<stereo::DisparityToPoints>(dp);
 	impl_->analyzer.params.loadFromConfigFile(cfg, "safety");
-	mrpt::maps::TSetOfMetricMapInitializers init;
-	init.loadFromConfigFile(cfg, "MetricMaps");
-	impl_->maps.setListOfMaps(init);
+	try
+	{
+		mrpt::maps::TSetOfMetricMapInitializers init;
+		init.loadFromConfigFile(cfg, "MetricMaps");
+		impl_->maps.setListOfMaps(init);
+	}
+	catch (const std::exception& e)
+	{
+		// MRPT wraps what the map loaders throw (MRPT_END), and mrpt::exception_to_str then cuts
+		// the inner message up to its first ']', i.e. our "config [section]": unwrap it.
+		if (const auto msg = nestedConfigError(e)) throw ConfigError(*msg);
+		throw;
+	}
 	voxels_ = impl_->maps.mapByClass<CLogOddsVoxelMap>();
 	safety_ = impl_->maps.mapByClass<CSafetyGridMap>();
 	if (!voxels_) throwConfigError("MetricMaps", "logOddsVoxelMap_count", "the map block must hold one lsm::CLogOddsVoxelMap");
@@ -69,15 +103,21 @@ void MapBuilder::process(const mrpt::obs::CObservation::Ptr& obs)
 {
 	if (!obs) return;
 	last_obs_t_ = std::max(last_obs_t_, mrpt::Clock::toDouble(obs->timestamp));
+	// Every observation goes to the pose source: it uses the scans and odometry, and the time of
+	// the others to decide that a run has no laser (odometry fallback) or no pose source at all
+	// (error, or [pose] trajectory_file). Stereo-only rawlogs would otherwise never decide.
+	pose_->process(obs);
 	if (auto st = std::dynamic_pointer_cast<mrpt::obs::CObservationStereoImages>(obs))
 	{
 		if (!p_.stereo_label.empty() && st->sensorLabel != p_.stereo_label) return;
 		const int frame = stereo_seen_++;
 		if (frame < p_.first_frame || (p_.last_frame >= 0 && frame >= p_.last_frame)) return;
-		pending_.push_back({st, frame, mrpt::Clock::toDouble(st->timestamp)});
+		auto loaded = std::async(std::launch::async, [st] {
+						  st->imageLeft.forceLoad();
+						  if (st->hasImageRight) st->imageRight.forceLoad();
+					  }).share();
+		pending_.push_back({st, frame, mrpt::Clock::toDouble(st->timestamp), loaded});
 	}
-	else
-		pose_->process(obs);
 	flushPending(false);
 }
 
@@ -100,6 +140,7 @@ void MapBuilder::flushPending(bool final)
 		const auto pose = pose_->poseAt(f.t);
 		if (!pose)
 		{
+			if (f.loaded.valid()) f.loaded.wait();
 			++frames_no_pose_;
 			continue;
 		}

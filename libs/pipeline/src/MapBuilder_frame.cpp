@@ -21,6 +21,10 @@ void MapBuilder::processFrame(const Pending& f, const mrpt::poses::CPose3D& T)
 	stereo::RectifiedStereoPair pair;
 	try
 	{
+		{
+			StageTimer::Scope s(timer_, "image_wait");	// decoding overlaps the wait for the pose
+			if (f.loaded.valid()) f.loaded.get();
+		}
 		StageTimer::Scope s(timer_, "rectify");
 		pair = impl_->rectifier.prepare(*f.obs);
 	}
@@ -73,16 +77,24 @@ void MapBuilder::writeOverlay(int frame, const cv::Mat& left, const std::vector<
 		cv::cvtColor(left, overlay, cv::COLOR_GRAY2BGR);
 	else
 		overlay = left.clone();
-	const int w = left.cols;
+	// The points come from every step_px-th row and column: each one labels its step x step
+	// block, so every pixel with a match gets a code (DESIGN §2), not one pixel in step^2.
+	const int w = left.cols, step = impl_->to_points->parameters().step_px;
+	const cv::Rect image(0, 0, left.cols, left.rows);
 	for (size_t i = 0; i < pts.size(); ++i)
 	{
 		const Label l = safety_->labelAt(pts[i].x, pts[i].y);
-		const int r = pixels[i] / w, c = pixels[i] % w;
-		labels.at<uint8_t>(r, c) = code(l);
+		const cv::Rect block = cv::Rect(pixels[i] % w, pixels[i] / w, step, step) & image;
+		labels(block).setTo(code(l));
 		if (!isUnsafe(l)) continue;
 		const Rgb tint = l == Label::AboveGround ? Rgb{230, 40, 40} : l == Label::BelowGround ? Rgb{40, 80, 230} : Rgb{250, 200, 0};
-		auto& px = overlay.at<cv::Vec3b>(r, c);
-		px = cv::Vec3b(static_cast<uint8_t>((px[0] + tint.b) / 2), static_cast<uint8_t>((px[1] + tint.g) / 2), static_cast<uint8_t>((px[2] + tint.r) / 2));
+		for (int r = block.y; r < block.y + block.height; ++r)
+			for (int c = block.x; c < block.x + block.width; ++c)
+			{
+				auto& px = overlay.at<cv::Vec3b>(r, c);
+				px = cv::Vec3b(static_cast<uint8_t>((px[0] + tint.b) / 2), static_cast<uint8_t>((px[1] + tint.g) / 2),
+							   static_cast<uint8_t>((px[2] + tint.r) / 2));
+			}
 	}
 	char name[32];
 	std::snprintf(name, sizeof(name), "%06d", frame);

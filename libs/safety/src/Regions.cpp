@@ -76,7 +76,7 @@ void Analysis::fitPlanes()
 		if (R.cells >= 6 && std::abs(A[r].determinant()) > 1e-12) s = A[r].ldlt().solve(b[r]);
 		R.a = s.x(), R.b = s.y(), R.c = s.z() - s.x() * ref[r].x() - s.y() * ref[r].y();
 		R.slope_deg = std::atan(std::hypot(R.a, R.b)) * 180 / M_PI;
-		R.traversable = R.slope_deg <= p_.max_slope_deg;
+		R.traversable = R.slope_deg <= p_.max_slope_deg + p_.slope_tolerance_deg;
 	}
 	std::vector<double> sse(regions_.size(), 0.0);
 	for (int y = 0; y < g_.height; ++y)

@@ -8,13 +8,14 @@ namespace lsm::safety
 void SafetyAnalyzer::Parameters::loadFromConfigFile(const mrpt::config::CConfigFileBase& cfg, const std::string& section)
 {
 	requireKnownKeys(cfg, section,
-					 {"robot_height_m", "clearance_margin_m", "max_step_m", "segment_step_m", "max_slope_deg", "level_slope_deg", "obstacle_min_height_m", "drop_min_m",
+					 {"robot_height_m", "clearance_margin_m", "max_step_m", "segment_step_m", "max_slope_deg", "slope_tolerance_deg", "level_slope_deg", "obstacle_min_height_m", "drop_min_m",
 					  "drop_search_m", "gap_bridge_m", "min_region_cells", "min_below_cells", "min_above_cells", "slope_window_cells", "start_radius_m"});
 	LSM_LOAD_PARAM(robot_height_m);
 	LSM_LOAD_PARAM(clearance_margin_m);
 	LSM_LOAD_PARAM(max_step_m);
 	LSM_LOAD_PARAM(segment_step_m);
 	LSM_LOAD_PARAM(max_slope_deg);
+	LSM_LOAD_PARAM(slope_tolerance_deg);
 	LSM_LOAD_PARAM(level_slope_deg);
 	LSM_LOAD_PARAM(obstacle_min_height_m);
 	LSM_LOAD_PARAM(drop_min_m);
@@ -30,6 +31,7 @@ void SafetyAnalyzer::Parameters::loadFromConfigFile(const mrpt::config::CConfigF
 	requireInRange(section, "max_step_m", max_step_m, 0.001, 0.5);
 	requireInRange(section, "segment_step_m", segment_step_m, 0.001, 0.5);
 	requireInRange(section, "max_slope_deg", max_slope_deg, 0, 60);
+	requireInRange(section, "slope_tolerance_deg", slope_tolerance_deg, 0, 20);
 	requireInRange(section, "level_slope_deg", level_slope_deg, 0, max_slope_deg);
 	requirePositive(section, "obstacle_min_height_m", obstacle_min_height_m);
 	requirePositive(section, "drop_min_m", drop_min_m);
@@ -49,6 +51,7 @@ void SafetyAnalyzer::Parameters::saveToConfigFile(mrpt::config::CConfigFileBase&
 	MRPT_SAVE_CONFIG_VAR_COMMENT(max_step_m, "largest traversable height step [m]");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(segment_step_m, "neighbours closer in height join one region [m]");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(max_slope_deg, "steepest traversable incline [deg]");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(slope_tolerance_deg, "fitted slope tolerance over max_slope_deg [deg]");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(level_slope_deg, "level ground below this slope [deg]");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(obstacle_min_height_m, "ABOVE_GROUND this far above the reachable surface [m]");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(drop_min_m, "BELOW_GROUND / drop-off depth [m]");

@@ -8,7 +8,8 @@
  *  4. (motion cue: a later issue);
  *  5. the 2009 safety analysis of the window, merged into the run's CSafetyGridMap.
  * Stereo frames wait until the pose source has data at or after their timestamp, so poses are
- * interpolated, never guessed. Per-stage timings are kept. Not thread-safe.
+ * interpolated, never guessed; meanwhile a background task decodes the frame's external images.
+ * Per-stage timings are kept. Not thread-safe (one thread calls process()).
  *
  * Configuration (one .ini, e.g. config/build-cs.ini): [build], [pose] (+ its sections),
  * [stereo_rectify], [stereo_cs], [stereo_points], [MetricMaps] (a CMultiMetricMap block that
@@ -23,6 +24,7 @@
 
 #include <deque>
 #include <functional>
+#include <future>
 #include <memory>
 #include <string>
 #include <vector>
@@ -114,6 +116,7 @@ class MapBuilder
 		std::shared_ptr<mrpt::obs::CObservationStereoImages> obs;
 		int frame;
 		double t;
+		std::shared_future<void> loaded;  //!< external images decoded in the background while the frame waits
 	};
 	void flushPending(bool final);
 	void processFrame(const Pending& f, const mrpt::poses::CPose3D& T_map_robot);

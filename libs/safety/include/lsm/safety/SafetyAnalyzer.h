@@ -58,6 +58,7 @@ class SafetyAnalyzer
 		double max_step_m = 0.03;  //!< traversable height step [m]
 		double segment_step_m = 0.04;  //!< neighbours closer in height join one region (stereo noise) [m]
 		double max_slope_deg = 10.0;  //!< traversable incline [deg]
+		double slope_tolerance_deg = 1.5;  //!< a fitted slope may exceed max_slope_deg by this (noise) [deg]
 		double level_slope_deg = 3.0;  //!< below this a surface is level ground
 		double obstacle_min_height_m = 0.10;
 		double drop_min_m = 0.10;

@@ -1,0 +1,46 @@
+#!/usr/bin/env python3
+"""Writes docs/RESULTS.md from the outputs of scripts/results.sh (lsm-eval JSON and report.json)."""
+import json
+import sys
+
+out, methods = sys.argv[1], sys.argv[2:]
+SCENES = ["ramp", "auditorium", "fence", "plants", "sidewalk", "stairs", "office"]
+KEYS = [("TP", "tp_pct"), ("TN", "tn_pct"), ("FP", "fp_pct"), ("FN", "fn_pct"), ("PR", "pr_pct"), ("RC", "rc_pct"), ("Coverage", "coverage_pct")]
+
+
+def fmt(v):
+    return "-" if v is None else f"{v:.1f}"
+
+
+print("# Results\n")
+print("Every number on this page is produced by `scripts/results.sh` (it simulates the seven shipped scenes")
+print("with `lsm-sim`, builds each map with `lsm-build`, and scores it with `lsm-eval cells`). Machine: 2 cores.\n")
+print("Metrics as in the 2008 paper, Table II, per cell on the cells the ground truth marks visible;")
+print("primary rule: an UNKNOWN prediction counts as marked unsafe (so TP + FN = 100); the paper-style")
+print("columns leave UNKNOWN predictions out (the paper's own reading, TP + FN < 100).\n")
+for m in methods:
+    ev = json.load(open(f"{out}/maps/{m}/eval.json"))
+    runs = {r["name"]: r for r in ev["runs"]}
+    print(f"## Method `{m}`\n")
+    print("| metric | " + " | ".join(SCENES) + " | average | pooled |")
+    print("|---|" + "---|" * (len(SCENES) + 2))
+    for label, key in KEYS:
+        row = [fmt(runs[s]["metrics"][key]) for s in SCENES if s in runs]
+        print(f"| {label} | " + " | ".join(row) + f" | {fmt(ev['average']['metrics'][key])} | {fmt(ev['pooled']['metrics'][key])} |")
+    print("\nPaper style (UNKNOWN left out):\n")
+    print("| metric | " + " | ".join(SCENES) + " | average |")
+    print("|---|" + "---|" * (len(SCENES) + 1))
+    for label, key in [("TP", "tp_pct"), ("TN", "tn_pct"), ("FP", "fp_pct"), ("FN", "fn_pct"), ("PR", "pr_pct"), ("RC", "rc_pct")]:
+        row = [fmt(runs[s]["paper_style"][key]) for s in SCENES if s in runs]
+        print(f"| {label} | " + " | ".join(row) + f" | {fmt(ev['average']['paper_style'][key])} |")
+    print("\nPer scene, from each `report.json`:\n")
+    print("| scene | frames | fps (median) | ATE rmse [m] | ramp slope error [deg] | drop-offs detected (lip points within 0.15 m) | latency unsafe cells [frames] |")
+    print("|---|---|---|---|---|---|---|")
+    for s in SCENES:
+        r = json.load(open(f"{out}/maps/{m}/{s}/report.json"))
+        ate = r.get("pose", {}).get("ate", {}).get("rmse_m")
+        ramp = r.get("ramps", {}).get("median_abs_error_deg")
+        drops = ", ".join(f"{d['height_m']:.2f} m: {'yes' if d['detected'] else 'no'} ({d['lip_points_within_0_15m']}/{d['lip_points']})" for d in r.get("dropoffs", [])) or "none"
+        lat = r.get("latency", {}).get("median_frames")
+        print(f"| {s} | {r['frames_processed']} | {r['frames_per_second_median']:.1f} | {fmt(ate) if ate is None else f'{ate:.3f}'} | {fmt(ramp)} | {drops} | {fmt(lat)} |")
+    print()
