@@ -18,6 +18,11 @@ print("with `lsm-sim`, builds each map with `lsm-build`, and scores it with `lsm
 print("Metrics as in the 2008 paper, Table II, per cell on the cells the ground truth marks visible;")
 print("primary rule: an UNKNOWN prediction counts as marked unsafe (so TP + FN = 100); the paper-style")
 print("columns leave UNKNOWN predictions out (the paper's own reading, TP + FN < 100).\n")
+print("For reference, the 2008 paper's Table II (four real campus sequences, paper's reading):")
+print("CS: TP 84, TN 73, FP 18, FN 7, PR 81, RC 93; SS: TP 71, TN 82, FP 12, FN 5, PR 92, RC 93.")
+print("Issue 3's targets for CS: PR >= 81, RC >= 93, FN <= 7 (aim PR >= 90, RC >= 95, FN <= 3); ramps GROUND")
+print("with slope within 2 deg; every drop-off >= 0.10 m with BELOW_GROUND or DROP_OFF_EDGE cells within")
+print("0.15 m of its edge. The tables below say where lsm meets them and where it does not.\n")
 for m in methods:
     ev = json.load(open(f"{out}/maps/{m}/eval.json"))
     runs = {r["name"]: r for r in ev["runs"]}

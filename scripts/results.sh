@@ -13,10 +13,11 @@ mkdir -p "$OUT/sim" "$OUT/maps"
 for s in "${SCENES[@]}"; do
   if [ ! -f "$OUT/sim/$s/$s.rawlog" ]; then
     echo "results: simulating $s"
-    "$BIN/lsm-sim" --scene "$ROOT/config/scenes/$s.yaml" --out "$OUT/sim/$s" --quiet
+    "$BIN/lsm-sim" --scene "$ROOT/config/scenes/$s.yaml" --out "$OUT/sim/$s" --quiet | tail -n 1
   fi
 done
 for m in "${METHODS[@]}"; do
+  mkdir -p "$OUT/maps/$m"
   args=()
   for s in "${SCENES[@]}"; do
     echo "results: building $s with $m"

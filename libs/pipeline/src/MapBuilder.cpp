@@ -1,9 +1,10 @@
 #include "lsm/pipeline/MapBuilder.h"
 
 #include <mrpt/config/CConfigFileBase.h>
+#include <mrpt/core/exceptions.h>
 #include <mrpt/obs/CObservationStereoImages.h>
 
-#include <exception>
+#include <algorithm>
 #include <optional>
 
 #include "MapBuilderImpl.h"
@@ -16,21 +17,15 @@ namespace lsm::pipeline
 {
 namespace
 {
-/** The message of the ConfigError `e` is or holds (std::nested_exception), if any. */
-std::optional<std::string> nestedConfigError(const std::exception& e)
+/** The message of the lsm::ConfigError that `e` is or wraps, if any. MRPT_END re-throws what
+ * the map loaders throw as an mrpt::ExceptionWithCallBack<std::exception> (the type is sliced,
+ * the message kept in originalWhat), and mrpt::exception_to_str() then cuts that message up to
+ * its first ']', i.e. our "config [section]". */
+std::optional<std::string> wrappedConfigError(const std::exception& e)
 {
 	if (dynamic_cast<const ConfigError*>(&e)) return std::string(e.what());
-	try
-	{
-		std::rethrow_if_nested(e);
-	}
-	catch (const std::exception& inner)
-	{
-		return nestedConfigError(inner);
-	}
-	catch (...)
-	{
-	}
+	const auto* w = dynamic_cast<const mrpt::ExceptionWithCallBackBase*>(&e);
+	if (w && w->originalWhat.rfind("config [", 0) == 0) return w->originalWhat;	 // lsm::throwConfigError's format
 	return std::nullopt;
 }
 }  // namespace
@@ -86,9 +81,8 @@ MapBuilder::MapBuilder(const mrpt::config::CConfigFileBase& cfg) : impl_(std::ma
 	}
 	catch (const std::exception& e)
 	{
-		// MRPT wraps what the map loaders throw (MRPT_END), and mrpt::exception_to_str then cuts
-		// the inner message up to its first ']', i.e. our "config [section]": unwrap it.
-		if (const auto msg = nestedConfigError(e)) throw ConfigError(*msg);
+		// Unwrapped, so the message names section and key in full (see wrappedConfigError).
+		if (const auto msg = wrappedConfigError(e)) throw ConfigError(*msg);
 		throw;
 	}
 	voxels_ = impl_->maps.mapByClass<CLogOddsVoxelMap>();
@@ -125,7 +119,7 @@ void MapBuilder::finish()
 {
 	flushPending(true);
 	if (frame_poses_.empty()) return;
-	if (since_safety_ > 0) runSafety(last_pose_, frame_poses_.size() - 1);
+	if (since_safety_ > 0) runSafety(last_pose_, last_frame_);
 }
 
 void MapBuilder::flushPending(bool final)
@@ -135,7 +129,10 @@ void MapBuilder::flushPending(bool final)
 		const Pending f = pending_.front();
 		const auto& traj = pose_->trajectory();
 		const bool later_data = !traj.empty() && traj.back().t >= f.t;
-		if (!later_data && !final && last_obs_t_ - f.t < p_.pose_wait_s) return;	// wait for the pose source
+		// Wait for the pose source: pose_wait_s, and while it has no pose at all, until it has
+		// decided where poses come from (source_wait_s: odometry fallback, trajectory_file).
+		const double wait_s = traj.empty() ? std::max(p_.pose_wait_s, pose_->parameters().source_wait_s) : p_.pose_wait_s;
+		if (!later_data && !final && last_obs_t_ - f.t < wait_s) return;
 		pending_.pop_front();
 		const auto pose = pose_->poseAt(f.t);
 		if (!pose)

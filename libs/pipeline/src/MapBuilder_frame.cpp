@@ -51,6 +51,7 @@ void MapBuilder::processFrame(const Pending& f, const mrpt::poses::CPose3D& T)
 	sum_points_ += static_cast<double>(pts.size());
 	frame_poses_.push_back({f.t, T});
 	last_pose_ = T;
+	last_frame_ = f.frame;
 	if (++since_safety_ >= p_.safety_every_n) runSafety(T, f.frame);
 	if (!overlay_dir_.empty()) writeOverlay(f.frame, pair.left, pts.points, pts.pixels);
 	f.obs->imageLeft.unload();	// external images: free the pixels, the file stays

@@ -27,6 +27,10 @@ RawlogSource::RawlogSource(const std::string& path) : impl_(std::make_unique<Imp
 	if (!impl_->in.open(path)) throw std::runtime_error("cannot open rawlog '" + path + "'");
 	images_dir_ = RawlogWriter::imagesDirFor(path);
 	if (std::filesystem::is_directory(images_dir_)) mrpt::img::CImage::setImagesPathBase(images_dir_);
+	// Read ahead the first object: a file that does not start with one is not a rawlog (an empty
+	// file is an empty rawlog).
+	readMore();
+	if (truncated_ && objects_ == 0) throw std::runtime_error("'" + path + "' is not an MRPT rawlog: " + problem_);
 }
 
 RawlogSource::~RawlogSource() = default;

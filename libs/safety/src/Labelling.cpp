@@ -40,18 +40,28 @@ SafetyAnalysis Analysis::run(double rx, double ry, double z_ground)
 
 void Analysis::reachability(double rx, double ry, double z_ground)
 {
+	// Seeds: traversable regions with enough cells within start_radius_m of the robot whose mean
+	// height there is the robot's ground (not the plane extrapolated to the robot: a small, slightly
+	// tilted patch of a lower level would pass that test).
 	const double r2 = p_.start_radius_m * p_.start_radius_m;
-	std::deque<int> q;
+	std::vector<double> sum(regions_.size(), 0.0);
+	std::vector<int> cnt(regions_.size(), 0);
 	for (int y = 0; y < g_.height; ++y)
 		for (int x = 0; x < g_.width; ++x)
 		{
-			const int r = region_[g_.linear(x, y)];
-			if (r < 0 || regions_[r].reachable || !regions_[r].traversable || regions_[r].cells < p_.min_region_cells) continue;
+			const size_t c = g_.linear(x, y);
+			const int r = region_[c];
 			const double dx = g_.centreX(x) - rx, dy = g_.centreY(y) - ry;
-			if (dx * dx + dy * dy > r2) continue;
-			const auto& R = regions_[r];
-			if (std::abs(R.a * rx + R.b * ry + R.c - z_ground) <= p_.max_step_m + 0.02) regions_[r].reachable = true, q.push_back(r), ++out_.start_regions;
+			if (r < 0 || dx * dx + dy * dy > r2) continue;
+			sum[r] += h_[c], ++cnt[r];
 		}
+	std::deque<int> q;
+	for (size_t r = 0; r < regions_.size(); ++r)
+	{
+		if (!regions_[r].traversable || cnt[r] < p_.min_region_cells) continue;
+		if (std::abs(sum[r] / cnt[r] - z_ground) > p_.max_step_m + 0.02) continue;
+		regions_[r].reachable = true, q.push_back(static_cast<int>(r)), ++out_.start_regions;
+	}
 	std::vector<std::vector<std::pair<int, float>>> adj(regions_.size());
 	for (auto& [key, steps] : boundary_steps_)
 	{
@@ -65,25 +75,54 @@ void Analysis::reachability(double rx, double ry, double z_ground)
 		const int r = q.front();
 		q.pop_front();
 		for (const auto& [n, step] : adj[r])
-			if (!regions_[n].reachable && regions_[n].traversable && step <= p_.max_step_m) regions_[n].reachable = true, q.push_back(n);
+			if (!regions_[n].reachable && regions_[n].traversable && regions_[n].cells >= p_.min_region_cells && step <= p_.max_step_m)
+			{
+				// Small fragments are reached but do not pass reachability on: a chain of them
+				// (stereo's blurred lip of a drop) would otherwise lead down to the lower level.
+				regions_[n].reachable = true;
+				if (regions_[n].cells >= p_.min_propagate_cells) q.push_back(n);
+			}
 	}
 }
 
 void Analysis::referenceHeights(double z_ground)
 {
+	// 1. Near reachable ground (regions of at least min_propagate_cells) the reference is the
+	//    highest reachable surface within ref_radius_m:
+	//    stereo blurs the lip of a drop into a strip of intermediate heights that can be reachable,
+	//    and the lower side must be compared with the ground, not with that strip.
+	// 2. Farther away, the reference of the nearest cell of step 1 (breadth-first propagation).
+	const float ninf = -std::numeric_limits<float>::infinity();
+	std::vector<float> reach_h(g_.cellCount(), ninf), tmp(g_.cellCount(), ninf);
+	bool any = false;
+	for (size_t c = 0; c < g_.cellCount(); ++c)
+		if (region_[c] >= 0 && regions_[region_[c]].reachable && regions_[region_[c]].cells >= p_.min_propagate_cells) reach_h[c] = h_[c], any = true;
 	ref_.assign(g_.cellCount(), kNaN);
+	if (!any)
+	{
+		std::fill(ref_.begin(), ref_.end(), static_cast<float>(z_ground));
+		return;
+	}
+	const int k = std::max(0, static_cast<int>(std::lround(p_.ref_radius_m / g_.resolution_m)));
+	auto slidingMax = [&](const std::vector<float>& in, std::vector<float>& out, bool along_x) {
+		const int n = along_x ? g_.width : g_.height, lines = along_x ? g_.height : g_.width;
+		for (int l = 0; l < lines; ++l)
+			for (int i = 0; i < n; ++i)
+			{
+				float m = ninf;
+				for (int j = std::max(0, i - k); j <= std::min(n - 1, i + k); ++j) m = std::max(m, in[along_x ? g_.linear(j, l) : g_.linear(l, j)]);
+				out[along_x ? g_.linear(i, l) : g_.linear(l, i)] = m;
+			}
+	};
+	slidingMax(reach_h, tmp, true);
+	slidingMax(tmp, reach_h, false);
 	std::deque<std::pair<int, int>> q;
 	for (int y = 0; y < g_.height; ++y)
 		for (int x = 0; x < g_.width; ++x)
 		{
 			const size_t c = g_.linear(x, y);
-			if (region_[c] >= 0 && regions_[region_[c]].reachable) ref_[c] = h_[c], q.emplace_back(x, y);
+			if (reach_h[c] > ninf) ref_[c] = reach_h[c], q.emplace_back(x, y);
 		}
-	if (q.empty())
-	{
-		std::fill(ref_.begin(), ref_.end(), static_cast<float>(z_ground));
-		return;
-	}
 	while (!q.empty())
 	{
 		const auto [x, y] = q.front();

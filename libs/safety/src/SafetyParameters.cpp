@@ -9,7 +9,7 @@ void SafetyAnalyzer::Parameters::loadFromConfigFile(const mrpt::config::CConfigF
 {
 	requireKnownKeys(cfg, section,
 					 {"robot_height_m", "clearance_margin_m", "max_step_m", "segment_step_m", "max_slope_deg", "slope_tolerance_deg", "level_slope_deg", "obstacle_min_height_m", "drop_min_m",
-					  "drop_search_m", "gap_bridge_m", "min_region_cells", "min_below_cells", "min_above_cells", "slope_window_cells", "start_radius_m"});
+					  "drop_search_m", "ref_radius_m", "gap_bridge_m", "min_region_cells", "min_propagate_cells", "min_below_cells", "min_above_cells", "slope_window_cells", "start_radius_m"});
 	LSM_LOAD_PARAM(robot_height_m);
 	LSM_LOAD_PARAM(clearance_margin_m);
 	LSM_LOAD_PARAM(max_step_m);
@@ -21,8 +21,10 @@ void SafetyAnalyzer::Parameters::loadFromConfigFile(const mrpt::config::CConfigF
 	LSM_LOAD_PARAM(drop_min_m);
 	LSM_LOAD_PARAM(drop_search_m);
 	LSM_LOAD_PARAM(gap_bridge_m);
+	LSM_LOAD_PARAM(ref_radius_m);
 	LSM_LOAD_PARAM(min_region_cells);
 	LSM_LOAD_PARAM(min_below_cells);
+	LSM_LOAD_PARAM(min_propagate_cells);
 	LSM_LOAD_PARAM(min_above_cells);
 	LSM_LOAD_PARAM(slope_window_cells);
 	LSM_LOAD_PARAM(start_radius_m);
@@ -37,8 +39,10 @@ void SafetyAnalyzer::Parameters::loadFromConfigFile(const mrpt::config::CConfigF
 	requirePositive(section, "drop_min_m", drop_min_m);
 	requireInRange(section, "drop_search_m", drop_search_m, 0, 5);
 	requireInRange(section, "gap_bridge_m", gap_bridge_m, 0, 2);
+	requireInRange(section, "ref_radius_m", ref_radius_m, 0, 5);
 	requireInRange(section, "min_region_cells", min_region_cells, 1, 100000);
 	requireInRange(section, "min_below_cells", min_below_cells, 1, 100000);
+	requireInRange(section, "min_propagate_cells", min_propagate_cells, 1, 100000);
 	requireInRange(section, "min_above_cells", min_above_cells, 1, 100000);
 	requireInRange(section, "slope_window_cells", slope_window_cells, 1, 10);
 	requireInRange(section, "start_radius_m", start_radius_m, 0.1, 20);
@@ -56,8 +60,10 @@ void SafetyAnalyzer::Parameters::saveToConfigFile(mrpt::config::CConfigFileBase&
 	MRPT_SAVE_CONFIG_VAR_COMMENT(obstacle_min_height_m, "ABOVE_GROUND this far above the reachable surface [m]");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(drop_min_m, "BELOW_GROUND / drop-off depth [m]");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(drop_search_m, "search across unobserved cells for a lower surface [m]");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(ref_radius_m, "compare with the highest reachable surface this close [m]");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(gap_bridge_m, "regions this close across unobserved cells are neighbours [m]");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(min_region_cells, "smallest region that stands on its own [cells]");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(min_propagate_cells, "smaller regions do not pass reachability on [cells]");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(min_below_cells, "smaller BELOW_GROUND patches become UNKNOWN [cells]");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(min_above_cells, "smaller ABOVE_GROUND patches become UNKNOWN [cells]");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(slope_window_cells, "half-size of the local slope window [cells]");

@@ -124,9 +124,10 @@ void Analysis::localSlopes(std::vector<float>& slope) const
 
 void Analysis::splitBySlope(const std::vector<float>& slope)
 {
-	// Slope class per cell: 0 level, 1 traversable incline, 2 steep; noisy local slopes are
-	// cleaned by a 3x3 majority vote within the coarse region (two passes), so a ramp does not
-	// break into terraces where single cells cross a class boundary.
+	// Slope class per cell: 0 level, 1 traversable incline, 2 steep. Noisy local slopes are cleaned
+	// by a 3x3 level-vs-incline majority vote within the coarse region (two passes), so a ramp does
+	// not break into terraces; steep cells never change class, so the riser of a step (often one
+	// or two cells of mixed heights) keeps the levels apart.
 	const int n = static_cast<int>(g_.cellCount());
 	std::vector<int> cls(n, -1);
 	for (int c = 0; c < n; ++c)
@@ -142,7 +143,7 @@ void Analysis::splitBySlope(const std::vector<float>& slope)
 			for (int x = 0; x < g_.width; ++x)
 			{
 				const size_t c = g_.linear(x, y);
-				if (region_[c] < 0) continue;
+				if (region_[c] < 0 || cls[c] == 2) continue;	 // steep cells stay steep: a thin riser must not vanish
 				int votes[3] = {0, 0, 0};
 				for (int dy = -1; dy <= 1; ++dy)
 					for (int dx = -1; dx <= 1; ++dx)
@@ -151,8 +152,8 @@ void Analysis::splitBySlope(const std::vector<float>& slope)
 						const size_t nc = g_.linear(x + dx, y + dy);
 						if (region_[nc] == region_[c] && cls[nc] >= 0) ++votes[cls[nc]];
 					}
-				const int best = static_cast<int>(std::max_element(votes, votes + 3) - votes);
-				if (votes[best] > 0) next[c] = best;
+				const int best = votes[1] > votes[0] ? 1 : 0;  // level vs incline only
+				if (votes[0] + votes[1] > 0) next[c] = best;
 			}
 		cls.swap(next);
 	}

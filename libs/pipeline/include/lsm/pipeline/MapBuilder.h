@@ -136,6 +136,7 @@ class MapBuilder
 	FrameCallback on_frame_;
 	std::string overlay_dir_;
 	int stereo_seen_ = 0, frames_no_pose_ = 0, since_safety_ = 0;
+	int last_frame_ = -1;  //!< stereo frame index of the last processed frame
 	double last_obs_t_ = 0, sum_valid_ = 0, sum_points_ = 0;
 	mrpt::poses::CPose3D last_pose_;
 };

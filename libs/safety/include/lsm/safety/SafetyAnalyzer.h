@@ -63,8 +63,10 @@ class SafetyAnalyzer
 		double obstacle_min_height_m = 0.10;
 		double drop_min_m = 0.10;
 		double drop_search_m = 0.6;	 //!< look this far across unobserved cells for a lower surface [m]
+		double ref_radius_m = 0.4;  //!< unreachable cells compare with the highest reachable surface this close [m]
 		double gap_bridge_m = 0.15;	 //!< regions this close (across unobserved cells) are neighbours [m]
 		int min_region_cells = 6;  //!< smaller regions do not become ground on their own
+		int min_propagate_cells = 25;  //!< smaller regions are reached but do not pass reachability on
 		int min_below_cells = 12;  //!< smaller BELOW_GROUND patches are noise (stereo outliers beyond the floor) -> UNKNOWN
 		int min_above_cells = 3;  //!< smaller ABOVE_GROUND patches are noise -> UNKNOWN
 		int slope_window_cells = 2;	 //!< half-size of the local slope window [cells]

@@ -1,0 +1,358 @@
+// lsm-build end to end on a short simulated rawlog (BuildTestScene.h): every DESIGN §2 file, the
+// report's counts, timings and pose error, the labels of cells computed from the scene geometry,
+// the MRPT-serialized map, --frames and --overlays.
+#include <gtest/gtest.h>
+#include <mrpt/io/CFileGZInputStream.h>
+#include <mrpt/serialization/CArchive.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <opencv2/imgcodecs.hpp>
+#include <set>
+
+#include "BuildTestScene.h"
+#include "lsm/core/Trajectory.h"
+#include "lsm/maps/CSafetyGridMap.h"
+
+namespace lsm::pipeline::test
+{
+namespace
+{
+const std::vector<std::string> kMapFiles = {"labels.png",	  "safety_map.yaml", "safety_map.png", "costmap.pgm",
+											"costmap.yaml",	  "slope_deg.png",	 "height_cm.png"};
+const std::vector<std::string> kStages = {"rectify", "disparity", "points", "voxel_insert", "safety", "frame_total"};
+
+/** The [build] safety_every_n of the shipped config (the safety stage runs ceil(frames / n) times). */
+int shippedSafetyEveryN()
+{
+	const mrpt::config::CConfigFileMemory cfg(readTextFile(shippedConfig()));
+	return cfg.read_int("build", "safety_every_n", 1);
+}
+}  // namespace
+
+class LsmBuildApp : public SimulatedBuildTest
+{
+   protected:
+	static void TearDownTestSuite()
+	{
+		std::error_code ec;
+		if (!full_dir_.empty()) fs::remove_all(full_dir_, ec);
+		full_dir_.clear();
+	}
+	/** The whole rawlog built once per suite (process) with --gt; returns the folder holding out/. */
+	static const std::string& fullBuild()
+	{
+		if (full_dir_.empty())
+		{
+			full_dir_ = (fs::temp_directory_path() / ("lsm_test_pipeline_full_" + std::to_string(::getpid()))).string();
+			fs::remove_all(full_dir_);
+			fs::create_directories(full_dir_);
+			full_run_ = runBuild("-q -r '" + rawlog() + "' -c '" + shippedConfig() + "' -o '" + full_dir_ + "/out' -g '" + gtDir() + "'",
+								 full_dir_ + "/run");
+		}
+		return full_dir_;
+	}
+	static std::string fullOut() { return fullBuild() + "/out"; }
+	static inline std::string full_dir_;
+	static inline RunResult full_run_;
+};
+
+TEST_F(LsmBuildApp, WritesEveryFileOfTheOutputContract)
+{
+	fullBuild();
+	ASSERT_EQ(full_run_.exit_code, 0) << full_run_.all();
+	for (const auto& f : kMapFiles)
+	{
+		EXPECT_GT(fs::file_size(fullOut() + "/" + f), 0u) << f;
+		EXPECT_TRUE(fs::exists(fullOut() + "/local/" + f)) << "local/" << f;
+	}
+	for (const std::string f : {"safety_map.bin.gz", "scene.3Dscene", "trajectory.tum", "report.json"})
+		EXPECT_GT(fs::file_size(fullOut() + "/" + f), 0u) << f;
+	EXPECT_FALSE(fs::exists(fullOut() + "/overlays"));	// only with --overlays
+	// -q: no progress lines, but the run still says what it read and where it wrote.
+	EXPECT_FALSE(contains(full_run_.out, "frames/s")) << full_run_.out;
+	EXPECT_TRUE(contains(full_run_.out, rawlog())) << full_run_.out;
+	EXPECT_TRUE(contains(full_run_.out, fullOut())) << full_run_.out;
+	// The map files are readable and consistent with each other.
+	const SafetyMapData m = readSafetyMap(fullOut());
+	EXPECT_EQ(m.method, "cs");
+	EXPECT_EQ(m.frames, static_cast<int>(stereoTimes(rawlog()).size()));
+	EXPECT_EQ(m.geom.resolution_m, 0.05);
+	const cv::Mat costmap = cv::imread(fullOut() + "/costmap.pgm", cv::IMREAD_UNCHANGED);
+	ASSERT_EQ(costmap.rows, m.geom.height);
+	ASSERT_EQ(costmap.cols, m.geom.width);
+}
+
+TEST_F(LsmBuildApp, ReportCountsEveryFrameWithTimingsAndPoseError)
+{
+	fullBuild();
+	ASSERT_EQ(full_run_.exit_code, 0) << full_run_.all();
+	const auto times = stereoTimes(rawlog());
+	const int frames = static_cast<int>(times.size());
+	ASSERT_GE(frames, 30);
+	ASSERT_LE(frames, 60);
+	const auto j = readJson(fullOut() + "/report.json");
+	EXPECT_EQ(j["frames_processed"].get<int>(), frames);
+	EXPECT_EQ(j["stereo_frames_in_rawlog"].get<int>(), frames);
+	EXPECT_EQ(j["frames_without_pose"].get<int>(), 0);
+	EXPECT_FALSE(j["truncated"].get<bool>());
+	EXPECT_EQ(j["method"], "cs");
+	EXPECT_EQ(j["pose"]["mode"], "icp");
+	const int n = shippedSafetyEveryN();
+	for (const auto& s : kStages)
+	{
+		SCOPED_TRACE(s);
+		ASSERT_TRUE(j["timing"].contains(s));
+		const auto& t = j["timing"][s];
+		EXPECT_EQ(t["count"].get<int>(), s == "safety" ? (frames + n - 1) / n : frames);
+		EXPECT_GT(t["median_ms"].get<double>(), 0.0);
+		EXPECT_LE(t["median_ms"].get<double>(), t["p95_ms"].get<double>());
+		EXPECT_LE(t["p95_ms"].get<double>(), t["max_ms"].get<double>());
+		std::cout << "[ timing ] " << s << ": median " << t["median_ms"] << " ms, p95 " << t["p95_ms"] << " ms\n";
+	}
+	// Per frame, the stages add up to no more than the frame's total.
+	double parts = 0;
+	for (const auto& s : {"rectify", "disparity", "points", "voxel_insert"}) parts += j["timing"][s]["mean_ms"].get<double>();
+	EXPECT_LE(parts, j["timing"]["frame_total"]["mean_ms"].get<double>());
+	// Ground truth was given: metrics and the pose error.
+	ASSERT_TRUE(j.contains("metrics"));
+	for (const std::string k : {"tp_pct", "fp_pct", "tn_pct", "fn_pct", "pr_pct", "rc_pct", "coverage_pct"})
+		EXPECT_TRUE(j["metrics"]["metrics"][k].is_number()) << k;
+	EXPECT_GT(j["metrics"]["counts"]["scored"].get<int>(), 0);
+	ASSERT_TRUE(j["pose"].contains("ate"));
+	EXPECT_LT(j["pose"]["ate"]["rmse_m"].get<double>(), 0.05);
+	EXPECT_GE(j["pose"]["ate"]["n"].get<int>(), frames - 2);
+	std::cout << "[ pose ] ATE rmse " << j["pose"]["ate"]["rmse_m"] << " m, max " << j["pose"]["ate"]["max_m"] << " m\n";
+	std::cout << "[ metrics ] " << j["metrics"]["metrics"].dump() << "\n";
+	// The config echo, and the first-detection statistics over exactly the labelled cells of labels.png.
+	EXPECT_TRUE(contains(j["config"].get<std::string>(), "[build]"));
+	const SafetyMapData m = readSafetyMap(fullOut());
+	for (int l = 1; l < kNumLabels; ++l)
+	{
+		const auto count = std::count(m.labels.begin(), m.labels.end(), static_cast<uint8_t>(l));
+		EXPECT_EQ(j["first_labelled_frame"][labelName(static_cast<Label>(l))]["cells"].get<long>(), count) << labelName(static_cast<Label>(l));
+	}
+}
+
+TEST_F(LsmBuildApp, TrajectoryHasOnePosePerFrameCloseToTheTruth)
+{
+	fullBuild();
+	ASSERT_EQ(full_run_.exit_code, 0) << full_run_.all();
+	const auto times = stereoTimes(rawlog());
+	const TimedPoses est = readTum(fullOut() + "/trajectory.tum");
+	const TimedPoses truth = readTum(gtDir() + "/trajectory.tum");
+	ASSERT_EQ(est.size(), times.size());
+	double sum2 = 0;
+	for (size_t i = 0; i < est.size(); ++i)
+	{
+		EXPECT_NEAR(est[i].t, times[i], 1e-3) << i;	 // one pose per stereo frame, at its time
+		const auto gt = interpolatePose(truth, est[i].t);
+		ASSERT_TRUE(gt) << i;
+		const double e = std::hypot(est[i].pose.x() - gt->x(), est[i].pose.y() - gt->y());
+		EXPECT_LT(e, 0.05) << i;
+		sum2 += e * e;
+	}
+	// The report's ATE is the same quantity.
+	const double rmse = std::sqrt(sum2 / est.size());
+	EXPECT_NEAR(readJson(fullOut() + "/report.json")["pose"]["ate"]["rmse_m"].get<double>(), rmse, 2e-3);
+	// The robot ends at the end of the route.
+	EXPECT_NEAR(est.back().pose.x(), kRouteEndX, 0.1);
+}
+
+TEST_F(LsmBuildApp, SafetyMapLabelsTheSceneGeometry)
+{
+	fullBuild();
+	ASSERT_EQ(full_run_.exit_code, 0) << full_run_.all();
+	const SafetyMapData m = readSafetyMap(fullOut());
+	const SafetyMapData gt = readSafetyMap(gtDir());
+	const double tol = 2 * m.geom.resolution_m;	 // a couple of cells
+	// Each region is computed from the scene geometry; the simulator's ground truth must agree
+	// with it (a check of the test itself), then the build is held to it.
+	struct Region
+	{
+		std::string name;
+		double x0, y0, x1, y1;
+		bool seen_only;	 //!< only the cells the cameras saw (ground truth visible.png)
+	};
+	auto count = [&](const Region& r, const SafetyMapData& map) {
+		const auto c = countRegion(map, r.x0, r.y0, r.x1, r.y1, r.seen_only ? &gt : nullptr);
+		std::cout << "[ labels ] " << r.name << (&map == &gt ? " (truth)" : "") << ": " << c.text() << "\n";
+		return c;
+	};
+
+	// The box: its footprint less a 2-cell margin is ABOVE_GROUND; none of the footprint is GROUND.
+	const Region boxCore{"box core", kBoxX0 + tol, kBoxY0 + tol, kBoxX1 - tol, kBoxY1 - tol, false};
+	const Region boxAll{"box footprint", kBoxX0, kBoxY0, kBoxX1, kBoxY1, false};
+	EXPECT_GE(count(boxCore, gt).share(Label::AboveGround), 0.99);
+	const auto core = count(boxCore, m);
+	ASSERT_GT(core.cells, 0);
+	EXPECT_GE(core.share(Label::AboveGround), 0.9) << core.text();
+	EXPECT_LE(count(boxAll, m).share(Label::Ground), 0.05);
+	EXPECT_EQ(m.labelAtPoint(0.5 * (kBoxX0 + kBoxX1), 0.5 * (kBoxY0 + kBoxY1)), Label::AboveGround);
+
+	// The floor in front of the robot at the end of its route (the first 0.6 m the cameras see,
+	// clear of the box): GROUND but for a few noisy cells.
+	const Region ahead{"floor ahead", kRouteEndX + 0.1, -0.6, kBoxX0 - tol, kBoxY0 - tol, false};
+	EXPECT_GE(count(ahead, gt).share(Label::Ground), 0.99);
+	const auto floor = count(ahead, m);
+	EXPECT_GE(floor.share(Label::Ground), 0.95) << floor.text();
+	// The floor south of the box up to the step is level and reachable too.
+	const Region between{"floor between box and step", kBoxX1 + tol, -0.8, kStepX - tol, -tol, false};
+	EXPECT_GE(count(between, gt).share(Label::Ground), 0.99);
+	const auto floorFar = count(between, m);
+	EXPECT_GE(floorFar.share(Label::Ground), 0.9) << floorFar.text();
+
+	// Beyond the step, where the cameras saw the lower floor (the step hides the first ~0.45 m
+	// behind its lip), up to 0.5 m before the wall (stereo depth error at 5 m, 320 px: ~0.2 m):
+	// mostly labelled, BELOW_GROUND, and almost never GROUND (the dangerous mistake).
+	const Region lowerFloor{"lower floor (seen)", kStepX + tol, -1.0, kWallX - kWallThickness / 2 - 0.5, 1.0, true};
+	EXPECT_GE(count(lowerFloor, gt).share(Label::BelowGround), 0.99);
+	const auto lower = count(lowerFloor, m);
+	ASSERT_GT(lower.cells, 200);
+	EXPECT_GE(lower.known(), lower.cells * 6 / 10) << lower.text();
+	EXPECT_GE(lower.shareOfKnown(Label::BelowGround), 0.8) << lower.text();
+	// Goal: <= 3 % (the truth has none). Measured with config/build-cs.ini: 10.5 % (118 / 1120),
+	// stereo-noise patches of the lower floor that pass as level ground; a known shortfall of CS
+	// (docs/RESULTS.md). The bound catches regressions until the analysis reaches the goal.
+	EXPECT_LE(lower.share(Label::Ground), 0.12) << lower.text();
+	// Along the lip: a DROP_OFF_EDGE or BELOW_GROUND cell within two cells of the lip points in
+	// view (|y| <= 0.9 m), for at least 80 % of them.
+	int lip = 0, lipHit = 0, lipTruth = 0;
+	for (double y = -0.9; y <= 0.9 + 1e-9; y += 0.1, ++lip)
+	{
+		lipHit += labelNear(m, kStepX, y, 2, {Label::BelowGround, Label::DropOffEdge});
+		lipTruth += gt.labelAtPoint(kStepX - 0.5 * m.geom.resolution_m, y) == Label::DropOffEdge;
+	}
+	std::cout << "[ labels ] lip points with a drop label within 2 cells: " << lipHit << " / " << lip << " (truth: " << lipTruth
+			  << " lip cells DROP_OFF_EDGE)\n";
+	EXPECT_EQ(lipTruth, lip);
+	EXPECT_GE(lipHit, lip * 8 / 10);
+
+	// The wall is ABOVE_GROUND across the view.
+	const Region wallRegion{"wall", kWallX - kWallThickness / 2, -1.0, kWallX + kWallThickness / 2, 1.0, false};
+	const auto wall = count(wallRegion, m);
+	EXPECT_GE(wall.share(Label::AboveGround), 0.9) << wall.text();
+
+	// Behind the start nothing was seen.
+	const auto behind = countRegion(m, -1.0, -0.5, -0.2, 0.5);
+	EXPECT_EQ(behind.known(), 0) << behind.text();
+}
+
+TEST_F(LsmBuildApp, SerializedMapReloadsWithTheLabelsOfLabelsPng)
+{
+	fullBuild();
+	ASSERT_EQ(full_run_.exit_code, 0) << full_run_.all();
+	mrpt::io::CFileGZInputStream in;
+	ASSERT_TRUE(in.open(fullOut() + "/safety_map.bin.gz"));
+	auto arch = mrpt::serialization::archiveFrom(in);
+	const auto obj = arch.ReadObject();
+	const auto map = std::dynamic_pointer_cast<CSafetyGridMap>(obj);
+	ASSERT_TRUE(map) << (obj ? obj->GetRuntimeClass()->className : "null");
+	const SafetyMapData png = readSafetyMap(fullOut());
+	const SafetyMapData& d = map->data();
+	ASSERT_EQ(d.geom.width, png.geom.width);
+	ASSERT_EQ(d.geom.height, png.geom.height);
+	EXPECT_NEAR(d.geom.origin_x_m, png.geom.origin_x_m, 1e-9);
+	EXPECT_NEAR(d.geom.origin_y_m, png.geom.origin_y_m, 1e-9);
+	EXPECT_EQ(d.geom.resolution_m, png.geom.resolution_m);
+	ASSERT_EQ(d.labels.size(), png.labels.size());
+	size_t differ = 0, unsafe = 0;
+	for (size_t i = 0; i < d.labels.size(); ++i)
+	{
+		differ += d.labels[i] != png.labels[i];
+		unsafe += isUnsafe(static_cast<Label>(d.labels[i]));
+	}
+	EXPECT_EQ(differ, 0u);
+	EXPECT_GT(unsafe, 0u);
+	EXPECT_FALSE(map->isEmpty());
+}
+
+TEST_F(LsmBuildApp, FramesOptionProcessesExactlyThoseFrames)
+{
+	const auto r = build("--frames 5:15");
+	ASSERT_EQ(r.exit_code, 0) << r.all();
+	const auto times = stereoTimes(rawlog());
+	const auto j = readJson(path("out/report.json"));
+	EXPECT_EQ(j["frames_processed"].get<int>(), 10);
+	EXPECT_EQ(j["stereo_frames_in_rawlog"].get<int>(), static_cast<int>(times.size()));
+	EXPECT_EQ(j["timing"]["disparity"]["count"].get<int>(), 10);
+	const TimedPoses est = readTum(path("out/trajectory.tum"));
+	ASSERT_EQ(est.size(), 10u);
+	for (size_t i = 0; i < est.size(); ++i) EXPECT_NEAR(est[i].t, times[5 + i], 1e-3) << i;
+	EXPECT_EQ(readSafetyMap(path("out")).frames, 10);
+	// Those frames see the floor ahead of the route's end already.
+	const auto floor = countRegion(readSafetyMap(path("out")), kRouteEndX + 0.1, -0.6, kBoxX0 - 0.1, kBoxY0 - 0.1);
+	EXPECT_GT(floor.n[code(Label::Ground)], 0) << floor.text();
+}
+
+TEST_F(LsmBuildApp, OverlaysArePerProcessedFrame)
+{
+	const int first = 10, last = 20;
+	const auto r = build("--frames " + std::to_string(first) + ":" + std::to_string(last) + " --overlays");
+	ASSERT_EQ(r.exit_code, 0) << r.all();
+	auto stem = [](int f) {
+		char name[16];
+		std::snprintf(name, sizeof(name), "%06d", f);
+		return std::string(name);
+	};
+	std::set<std::string> files, expected;
+	for (const auto& e : fs::directory_iterator(path("out/overlays"))) files.insert(e.path().filename().string());
+	for (int f = first; f < last; ++f) expected.insert({stem(f) + "_labels.png", stem(f) + "_overlay.jpg"});
+	EXPECT_EQ(files, expected);
+	for (int f = first; f < last; ++f)
+	{
+		SCOPED_TRACE(f);
+		const cv::Mat labels = cv::imread(path("out/overlays/" + stem(f) + "_labels.png"), cv::IMREAD_UNCHANGED);
+		const cv::Mat overlay = cv::imread(path("out/overlays/" + stem(f) + "_overlay.jpg"), cv::IMREAD_UNCHANGED);
+		ASSERT_EQ(labels.type(), CV_8UC1);
+		EXPECT_EQ(labels.cols, kImageWidth);
+		EXPECT_EQ(labels.rows, kImageHeight);
+		ASSERT_EQ(overlay.type(), CV_8UC3);
+		EXPECT_EQ(overlay.cols, kImageWidth);
+		EXPECT_EQ(overlay.rows, kImageHeight);
+		double maxCode = 0;
+		cv::minMaxLoc(labels, nullptr, &maxCode);
+		EXPECT_LE(maxCode, 4.0);  // label codes only
+	}
+	// The last frame's overlay was made with the final map (the safety analysis runs every frame
+	// with the shipped config, before the overlay). Its bottom tenth sees the floor 1.3-1.5 m
+	// ahead: each pixel's code must be the final map's label where the pixel's ray meets the
+	// floor (z = 0; computed here from the frame's calibration and pose), but for cells at a
+	// label boundary (stereo depth noise moves a point by a few cm).
+	ASSERT_EQ(shippedSafetyEveryN(), 1);
+	const cv::Mat labels = cv::imread(path("out/overlays/" + stem(last - 1) + "_labels.png"), cv::IMREAD_UNCHANGED);
+	std::shared_ptr<mrpt::obs::CObservationStereoImages> obs;
+	int k = 0;
+	for (const auto& o : readObservations(rawlog()))
+		if (auto st = std::dynamic_pointer_cast<mrpt::obs::CObservationStereoImages>(o); st && k++ == last - 1) obs = st;
+	ASSERT_TRUE(obs);
+	const TimedPoses poses = readTum(path("out/trajectory.tum"));
+	ASSERT_EQ(poses.size(), static_cast<size_t>(last - first));
+	const mrpt::poses::CPose3D T_map_cam = poses.back().pose + mrpt::poses::CPose3D(obs->cameraPose);
+	const SafetyMapData map = readSafetyMap(path("out"));
+	const auto& cam = obs->leftCamera;
+	int labelled = 0, agree = 0, ground = 0, pixels = 0;
+	for (int row = kImageHeight * 9 / 10; row < kImageHeight; ++row)
+		for (int col = 0; col < kImageWidth; ++col, ++pixels)
+		{
+			const uint8_t l = labels.at<uint8_t>(row, col);
+			if (l == 0) continue;
+			++labelled;
+			ground += l == code(Label::Ground);
+			mrpt::math::TPoint3D dir_map;
+			T_map_cam.composePoint((col - cam.cx()) / cam.fx(), (row - cam.cy()) / cam.fy(), 1.0, dir_map.x, dir_map.y, dir_map.z);
+			const mrpt::math::TPoint3D o(T_map_cam.x(), T_map_cam.y(), T_map_cam.z());
+			const mrpt::math::TPoint3D d = dir_map - o;
+			ASSERT_LT(d.z, 0) << "a bottom-row ray must point down";
+			const double s = -o.z / d.z;
+			const double x = o.x + s * d.x, y = o.y + s * d.y;
+			agree += map.labelAtPoint(x, y) == static_cast<Label>(l) || labelNear(map, x, y, 1, {static_cast<Label>(l)});
+		}
+	std::cout << "[ overlay ] frame " << last - 1 << ": bottom rows " << labelled << " of " << pixels << " pixels labelled, " << ground
+			  << " GROUND, " << agree << " agree with the final map at the floor point\n";
+	EXPECT_GT(labelled, pixels / 2);  // every pixel with a 3D point has a code (not one in step_px^2)
+	EXPECT_GE(agree, labelled * 95 / 100);
+}
+
+}  // namespace lsm::pipeline::test

@@ -1,0 +1,305 @@
+// lsm-build on bad input: each case with the binary's exit code and message checked, and what
+// is (or is not) written. Sim-derived rawlogs are rewritten copies of BuildTestScene.h's.
+#include <gtest/gtest.h>
+#include <mrpt/img/CImage.h>
+#include <mrpt/obs/CObservationOdometry.h>
+
+#include <cmath>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "BuildTestScene.h"
+#include "lsm/core/Trajectory.h"
+
+namespace lsm::pipeline::test
+{
+namespace
+{
+using mrpt::obs::CObservation;
+using mrpt::obs::CObservationStereoImages;
+
+void expectNamed(const RunResult& r, const std::vector<std::string>& parts)
+{
+	for (const auto& p : parts) EXPECT_TRUE(contains(r.err, p)) << "missing '" << p << "' in\n" << r.all();
+}
+}  // namespace
+
+class LsmBuildInputErrors : public SimulatedBuildTest
+{
+   protected:
+	/** A copy of the simulated rawlog with frame `frame`'s stereo observation changed by `edit`. */
+	std::string withStereoFrame(int frame, const std::function<void(CObservationStereoImages&)>& edit)
+	{
+		const std::string dst = path("edited/edited.rawlog");
+		rewriteRawlog(rawlog(), dst, [&](const CObservation::Ptr& o, int i) -> CObservation::Ptr {
+			if (i == frame) edit(dynamic_cast<CObservationStereoImages&>(*o));
+			return o;
+		});
+		return dst;
+	}
+	/** Checks the outputs of a run that stopped at stereo frame `frame` (frames before it done). */
+	void expectOutputsUpTo(int frame)
+	{
+		for (const std::string f : {"labels.png", "safety_map.yaml", "safety_map.bin.gz", "scene.3Dscene", "trajectory.tum", "report.json"})
+			EXPECT_TRUE(fs::exists(path("out/" + f))) << f;
+		const auto j = readJson(path("out/report.json"));
+		EXPECT_EQ(j["frames_processed"].get<int>(), frame);
+		EXPECT_TRUE(contains(j.value("frame_error", std::string()), "stereo frame " + std::to_string(frame))) << j.dump(1);
+		EXPECT_EQ(readTum(path("out/trajectory.tum")).size(), static_cast<size_t>(frame));
+		EXPECT_EQ(readSafetyMap(path("out")).frames, frame);
+	}
+};
+
+TEST_F(LsmBuildInputErrors, RawlogWithoutStereo)
+{
+	const std::string raw = path("nostereo/nostereo.rawlog");
+	filterRawlog(rawlog(), raw, {"LIDAR", "ODOMETRY"});
+	const auto r = build("", raw);
+	EXPECT_EQ(r.exit_code, 1) << r.all();
+	expectNamed(r, {"lsm-build: error:", raw, "no stereo observations"});
+	EXPECT_FALSE(fs::exists(path("out/report.json")));	// nothing written
+	EXPECT_FALSE(fs::exists(path("out/labels.png")));
+}
+
+TEST_F(LsmBuildInputErrors, StereoWithoutLaserFallsBackToOdometry)
+{
+	const std::string raw = path("nolaser/nolaser.rawlog");
+	filterRawlog(rawlog(), raw, {"STEREO", "ODOMETRY"});
+	const int frames = static_cast<int>(stereoTimes(raw).size());
+	const auto r = build("-g '" + gtDir() + "'", raw);
+	ASSERT_EQ(r.exit_code, 0) << r.all();
+	expectNamed(r, {"WARNING", "no 2D laser scans", "odometry"});
+	const auto j = readJson(path("out/report.json"));
+	EXPECT_EQ(j["pose"]["mode"], "odometry");
+	EXPECT_EQ(j["pose"]["scans"].get<int>(), 0);
+	EXPECT_FALSE(j["pose"]["warnings"].empty());
+	EXPECT_EQ(j["frames_processed"].get<int>(), frames);
+	// 1.5 m of simulated wheel odometry (1 % scale error, 0.2 deg/m yaw bias) stays within a few cm.
+	EXPECT_LT(j["pose"]["ate"]["rmse_m"].get<double>(), 0.05);
+	std::cout << "[ pose ] odometry-only ATE rmse " << j["pose"]["ate"]["rmse_m"] << " m\n";
+}
+
+TEST_F(LsmBuildInputErrors, NeitherLaserNorOdometryIsAnError)
+{
+	const std::string raw = path("stereoonly/stereoonly.rawlog");
+	filterRawlog(rawlog(), raw, {"STEREO"});
+	const auto r = build("", raw);
+	EXPECT_NE(r.exit_code, 0) << r.all();
+	expectNamed(r, {"lsm-build: error:", "no 2D laser scans", "odometry", "trajectory_file"});
+	EXPECT_FALSE(fs::exists(path("out/report.json")));
+}
+
+TEST_F(LsmBuildInputErrors, NeitherLaserNorOdometryUsesTheTrajectoryFileWhenGiven)
+{
+	const std::string raw = path("stereoonly/stereoonly.rawlog");
+	filterRawlog(rawlog(), raw, {"STEREO"});
+	const std::string gtTum = gtDir() + "/trajectory.tum";
+	const std::string cfg = writeConfig(path("traj.ini"), {{"pose", "trajectory_file", gtTum}});
+	const auto r = runBuild("-q -r '" + raw + "' -c '" + cfg + "' -o '" + path("out") + "'", path("run"));
+	ASSERT_EQ(r.exit_code, 0) << r.all();
+	expectNamed(r, {"WARNING", "trajectory_file", gtTum});
+	const auto j = readJson(path("out/report.json"));
+	EXPECT_EQ(j["pose"]["mode"], "file");
+	const auto times = stereoTimes(raw);
+	EXPECT_EQ(j["frames_processed"].get<int>(), static_cast<int>(times.size()));
+	// The poses used are the file's.
+	const TimedPoses used = readTum(path("out/trajectory.tum")), truth = readTum(gtTum);
+	ASSERT_EQ(used.size(), times.size());
+	for (size_t i = 0; i < used.size(); ++i)
+	{
+		const auto gt = interpolatePose(truth, used[i].t);
+		ASSERT_TRUE(gt) << i;
+		EXPECT_NEAR(used[i].pose.x(), gt->x(), 1e-3) << i;
+		EXPECT_NEAR(used[i].pose.y(), gt->y(), 1e-3) << i;
+	}
+}
+
+TEST_F(LsmBuildInputErrors, ZeroFocalLengthNamesTheFrameAndKeepsEarlierOutputs)
+{
+	const int bad = 12;
+	const std::string raw = withStereoFrame(bad, [](CObservationStereoImages& s) {
+		s.leftCamera.fx(0);
+		s.leftCamera.fy(0);
+	});
+	const auto r = build("", raw);
+	EXPECT_EQ(r.exit_code, 1) << r.all();
+	expectNamed(r, {"lsm-build: error:", "stereo frame " + std::to_string(bad), "focal length", "outputs up to that frame"});
+	expectOutputsUpTo(bad);
+}
+
+TEST_F(LsmBuildInputErrors, ImageSizeMismatchNamesTheFrameAndKeepsEarlierOutputs)
+{
+	const int bad = 9;
+	const std::string images = RawlogWriter::imagesDirFor(rawlog());
+	const std::string raw = withStereoFrame(bad, [&](CObservationStereoImages& s) {
+		// The right image, loaded from the simulation's folder, made 16 px narrower and stored inline.
+		const std::string base = mrpt::img::CImage::getImagesPathBase();
+		mrpt::img::CImage::setImagesPathBase(images);
+		const cv::Mat right = s.imageRight.asCvMat<cv::Mat>(mrpt::img::DEEP_COPY);
+		mrpt::img::CImage::setImagesPathBase(base);
+		ASSERT_EQ(right.cols, kImageWidth);
+		s.imageRight = mrpt::img::CImage(right.colRange(0, kImageWidth - 16).clone(), mrpt::img::DEEP_COPY);
+	});
+	const auto r = build("", raw);
+	EXPECT_EQ(r.exit_code, 1) << r.all();
+	expectNamed(r, {"lsm-build: error:", "stereo frame " + std::to_string(bad), "320x240", "304x240", "differ in size"});
+	expectOutputsUpTo(bad);
+}
+
+TEST_F(LsmBuildInputErrors, TruncatedRawlogIsProcessedAndReported)
+{
+	const std::string raw = path("cut/cut.rawlog");
+	fs::create_directories(path("cut"));
+	fs::create_directory_symlink(RawlogWriter::imagesDirFor(rawlog()), RawlogWriter::imagesDirFor(raw));
+	copyPrefix(rawlog(), raw, fs::file_size(rawlog()) / 2);
+	const int frames = static_cast<int>(stereoTimes(raw).size());	// what MRPT itself can read
+	const int all = static_cast<int>(stereoTimes(rawlog()).size());
+	ASSERT_GT(frames, 5);
+	ASSERT_LT(frames, all);
+	const auto r = build("", raw);
+	EXPECT_EQ(r.exit_code, 0) << r.all();
+	expectNamed(r, {"WARNING", raw, "truncated"});
+	for (const std::string f : {"labels.png", "safety_map.bin.gz", "trajectory.tum", "report.json"})
+		EXPECT_TRUE(fs::exists(path("out/" + f))) << f;
+	const auto j = readJson(path("out/report.json"));
+	EXPECT_TRUE(j["truncated"].get<bool>());
+	EXPECT_TRUE(contains(j.value("truncation", std::string()), raw)) << j.dump(1);
+	EXPECT_EQ(j["stereo_frames_in_rawlog"].get<int>(), frames);
+	// The last frames may lack a later pose reading to interpolate to (the file ends): at most one lost.
+	EXPECT_GE(j["frames_processed"].get<int>(), frames - 1);
+	EXPECT_LE(j["frames_processed"].get<int>(), frames);
+	std::cout << "[ truncated ] " << frames << " of " << all << " stereo frames readable, " << j["frames_processed"] << " processed\n";
+}
+
+/** Configuration, file and option errors: a tiny hand-made rawlog (no simulation needed). */
+class LsmBuildConfigErrors : public lsm::test::TempDirTest
+{
+   protected:
+	void SetUp() override
+	{
+		TempDirTest::SetUp();
+		raw_ = path("hand/hand.rawlog");
+		RawlogWriter w(raw_);
+		cv::Mat left(60, 80, CV_8UC1);
+		cv::randu(left, 0, 255);
+		const cv::Mat right = cv::Mat::zeros(60, 80, CV_8UC1);
+		left.colRange(4, 80).copyTo(right.colRange(0, 76));	 // disparity 4 px everywhere
+		for (int i = 0; i < 60; ++i)
+		{
+			const double t = 1767225600.0 + 0.05 * i;
+			auto odo = mrpt::obs::CObservationOdometry::Create();
+			odo->sensorLabel = "ODOMETRY";
+			odo->timestamp = mrpt::Clock::fromDouble(t);
+			odo->odometry = mrpt::poses::CPose2D(0.025 * i, 0, 0);
+			w.write(*odo);
+			if (i % 4 != 1 || i > 40) continue;
+			auto st = CObservationStereoImages::Create();
+			st->sensorLabel = "STEREO";
+			st->timestamp = mrpt::Clock::fromDouble(t + 0.01);
+			mrpt::img::TCamera c;
+			c.ncols = 80;
+			c.nrows = 60;
+			c.fx(70);
+			c.fy(70);
+			c.cx(39.5);
+			c.cy(29.5);
+			st->leftCamera = st->rightCamera = c;
+			st->cameraPose = mrpt::poses::CPose3DQuat(cameraPoseOnRobot(0.1, 0, 1.2, 0, 20 * M_PI / 180));
+			st->rightCameraPose = mrpt::poses::CPose3DQuat(mrpt::poses::CPose3D(0.12, 0, 0, 0, 0, 0));
+			st->imageLeft = mrpt::img::CImage(left, mrpt::img::DEEP_COPY);
+			st->imageRight = mrpt::img::CImage(right, mrpt::img::DEEP_COPY);
+			st->hasImageRight = true;
+			w.write(*st);
+		}
+		w.close();
+	}
+	RunResult run(const std::string& args) const { return runBuild(args, path("run")); }
+	std::string raw_;
+};
+
+TEST_F(LsmBuildConfigErrors, ValidInputRunsWithTheDefaultConfig)
+{
+	// The reference for the cases below. No --config: the shipped config/build-cs.ini.
+	const auto r = run("-q -r '" + raw_ + "' -o '" + path("out") + "'");
+	ASSERT_EQ(r.exit_code, 0) << r.all();
+	const auto j = readJson(path("out/report.json"));
+	EXPECT_EQ(fs::canonical(j["config_file"].get<std::string>()), fs::canonical(shippedConfig()));
+	EXPECT_EQ(j["stereo_frames_in_rawlog"].get<int>(), 10);
+	EXPECT_EQ(j["frames_processed"].get<int>(), 10);
+}
+
+TEST_F(LsmBuildConfigErrors, UnknownKeyNamesSectionAndKey)
+{
+	for (const std::string section : {"safety", "build", "stereo_cs", "pose", "MetricMaps_logOddsVoxelMap_00_insertOpts"})
+	{
+		SCOPED_TRACE(section);
+		const std::string cfg = writeConfig(path("bad.ini"), {{section, "max_stepp_m", "0.05"}});
+		const auto r = run("-q -r '" + raw_ + "' -c '" + cfg + "' -o '" + path("out_" + section) + "'");
+		EXPECT_NE(r.exit_code, 0) << r.all();
+		expectNamed(r, {"lsm-build: error:", "[" + section + "] max_stepp_m: unknown key"});
+		EXPECT_FALSE(fs::exists(path("out_" + section + "/report.json")));
+	}
+}
+
+TEST_F(LsmBuildConfigErrors, BadValueNamesSectionAndKey)
+{
+	const std::string cfg = writeConfig(path("bad.ini"), {{"build", "safety_every_n", "0"}});
+	const auto r = run("-q -r '" + raw_ + "' -c '" + cfg + "' -o '" + path("out") + "'");
+	EXPECT_NE(r.exit_code, 0) << r.all();
+	expectNamed(r, {"lsm-build: error:", "[build]", "safety_every_n"});
+	const std::string cfg2 = writeConfig(path("bad2.ini"), {{"build", "method", "zz"}});
+	const auto r2 = run("-q -r '" + raw_ + "' -c '" + cfg2 + "' -o '" + path("out") + "'");
+	EXPECT_NE(r2.exit_code, 0) << r2.all();
+	expectNamed(r2, {"[build]", "method", "zz"});
+}
+
+TEST_F(LsmBuildConfigErrors, MissingConfigFile)
+{
+	const std::string cfg = path("nope/missing.ini");
+	const auto r = run("-q -r '" + raw_ + "' -c '" + cfg + "' -o '" + path("out") + "'");
+	EXPECT_EQ(r.exit_code, 1) << r.all();
+	expectNamed(r, {"lsm-build: error:", cfg, "does not exist"});
+}
+
+TEST_F(LsmBuildConfigErrors, MissingRawlog)
+{
+	const std::string raw = path("nope/missing.rawlog");
+	const auto r = run("-q -r '" + raw + "' -c '" + shippedConfig() + "' -o '" + path("out") + "'");
+	EXPECT_EQ(r.exit_code, 1) << r.all();
+	expectNamed(r, {"lsm-build: error:", raw, "does not exist"});
+}
+
+TEST_F(LsmBuildConfigErrors, FileThatIsNotARawlog)
+{
+	const std::string raw = writeText("notes.rawlog", "a text file, not a serialized MRPT object stream\n");
+	const auto r = run("-q -r '" + raw + "' -c '" + shippedConfig() + "' -o '" + path("out") + "'");
+	EXPECT_EQ(r.exit_code, 1) << r.all();
+	expectNamed(r, {"lsm-build: error:", raw, "not an MRPT rawlog"});
+}
+
+TEST_F(LsmBuildConfigErrors, UnwritableOutputFolder)
+{
+	// A folder below a regular file cannot be created (tests may run as root, so no chmod).
+	const std::string file = writeText("plain_file", "x");
+	const std::string out = file + "/out";
+	const auto r = run("-q -r '" + raw_ + "' -c '" + shippedConfig() + "' -o '" + out + "'");
+	EXPECT_EQ(r.exit_code, 1) << r.all();
+	expectNamed(r, {"lsm-build: error:", out});
+}
+
+TEST_F(LsmBuildConfigErrors, BadFramesOptionNamesTheFlag)
+{
+	const auto r = run("-q -r '" + raw_ + "' -o '" + path("out") + "' --frames 10:5");
+	EXPECT_EQ(r.exit_code, 1) << r.all();
+	expectNamed(r, {"lsm-build: error:", "--frames", "10:5"});
+	EXPECT_FALSE(fs::exists(path("out/report.json")));
+}
+
+TEST_F(LsmBuildConfigErrors, MissingRequiredFlags)
+{
+	const auto r = run("-q -o '" + path("out") + "'");	// no --rawlog
+	EXPECT_NE(r.exit_code, 0) << r.all();
+	EXPECT_TRUE(contains(r.err + r.out, "rawlog")) << r.all();
+}
+
+}  // namespace lsm::pipeline::test
