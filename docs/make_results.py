@@ -49,3 +49,25 @@ for m in methods:
         lat = r.get("latency", {}).get("median_frames")
         print(f"| {s} | {r['frames_processed']} | {r['frames_per_second_median']:.1f} | {fmt(ate) if ate is None else f'{ate:.3f}'} | {fmt(ramp)} | {drops} | {fmt(lat)} |")
     print()
+
+print("""## Reading the numbers (CS, December 2026)
+
+- **Pose** is not the problem: ICP-SLAM with the corridor fusion keeps the ATE at 4-57 mm on every
+  scene (sidewalk, with one long wall and little else, is the worst).
+- **Recall** of hazards is high where the hazard is seen (ramp, fence, office); it drops where a small
+  drop-off's lower side is barely visible (auditorium's 12-13 cm steps: the lower floor is partly taken
+  for level ground) and on sidewalk, where stereo noise on the 15 cm curb leaves part of the lip unmarked.
+- **Precision** is the main shortfall. Three causes, in order of cells lost: (1) cells the cameras saw
+  but the map never labelled (UNKNOWN counts as marked unsafe in the primary rule; compare the coverage
+  row); (2) on sidewalk the street is reachable through the curb cut in the ground truth, but lsm does
+  not connect the noisy 1 m curb-cut ramp to both levels, so the street comes out BELOW_GROUND (PR 3 %);
+  (3) phantom obstacles from stereo mismatches near depth edges (table legs, pickets, the ramp's
+  railing) that survive the 3-hit occupancy threshold.
+- **Ramps** are recognised as traversable but their fitted slope is off by about 7 deg: stereo height
+  noise breaks the ramp into small regions whose planes are poorly constrained.
+- **Latency** (median frames from first sight to the first correct unsafe label) is long on scenes
+  whose hazards are first seen far away (40-70 frames), short where they are seen close (4-9 frames).
+- **Speed**: 10.6-13.3 frames/s median per frame with all stages (including PNG decoding of the
+  external images), below the 20 frames/s target; per-stage times are in each report.json and in
+  docs/BENCHMARKS.md.
+""")
