@@ -1,6 +1,7 @@
 lsm_add_library(pipeline
   SOURCES
     src/RawlogSource.cpp
+    src/PrefetchingSource.cpp
     src/StageTimer.cpp
     src/MapBuilder.cpp
     src/MapBuilder_frame.cpp
@@ -9,4 +10,4 @@ lsm_add_library(pipeline
     src/BuildReport.cpp
     src/register.cpp
   PUBLIC_DEPS lsm::core lsm::maps lsm::safety lsm::stereo lsm::pose mrpt::obs
-  PRIVATE_DEPS lsm::eval lsm::sim mrpt::opengl nlohmann_json::nlohmann_json opencv_imgcodecs opencv_imgproc)
+  PRIVATE_DEPS Threads::Threads lsm::eval lsm::sim mrpt::opengl nlohmann_json::nlohmann_json opencv_imgcodecs opencv_imgproc)

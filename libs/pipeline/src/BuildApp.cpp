@@ -12,6 +12,7 @@
 #include "BuildReport.h"
 #include "lsm/core/FileUtils.h"
 #include "lsm/pipeline/MapBuilder.h"
+#include "lsm/pipeline/PrefetchingSource.h"
 #include "lsm/pipeline/RawlogSource.h"
 #include "lsm/pose/PoseEstimator.h"
 
@@ -95,15 +96,18 @@ int runBuildApp(const BuildOptions& opt, std::ostream& out, std::ostream& err)
 	if (!fs::is_directory(src.imagesDir()))
 		err << "lsm-build: WARNING: images folder '" << src.imagesDir() << "' not found: externally stored images cannot be loaded\n";
 	std::string frame_error;
-	try
 	{
-		while (auto o = src.next()) mb.process(o);
-		mb.finish();
-	}
-	catch (const FrameError& e)
-	{
-		frame_error = e.what();
-	}
+		PrefetchingSource ahead(src);  // decodes images of the next frames while this one is processed
+		try
+		{
+			while (auto o = ahead.next()) mb.process(o);
+			mb.finish();
+		}
+		catch (const FrameError& e)
+		{
+			frame_error = e.what();
+		}
+	}  // the reader thread has stopped: src's truncation state is final
 	if (src.truncated()) err << "lsm-build: WARNING: " << src.problem() << "; processed what was there\n";
 	for (const auto& w : mb.poseEstimator().warnings()) err << "lsm-build: WARNING: " << w << "\n";
 	mb.writeOutputs(opt.out_dir);

@@ -1,0 +1,41 @@
+#pragma once
+/** @file PrefetchingSource.h
+ * Reads a RawlogSource on a background thread, decoding the external images of stereo
+ * observations ahead of use, so image decoding overlaps the processing of earlier frames.
+ * next() returns the observations in file order; the read-ahead is bounded to `max_stereo_ahead`
+ * stereo frames. A decoding error is not raised here: the image stays unloaded and the consumer
+ * meets the error where it names the frame. One consumer thread.
+ */
+#include <condition_variable>
+#include <deque>
+#include <mutex>
+#include <thread>
+
+#include "lsm/pipeline/RawlogSource.h"
+
+namespace lsm::pipeline
+{
+class PrefetchingSource
+{
+   public:
+	PrefetchingSource(RawlogSource& src, int max_stereo_ahead = 4);
+	~PrefetchingSource();
+	PrefetchingSource(const PrefetchingSource&) = delete;
+	PrefetchingSource& operator=(const PrefetchingSource&) = delete;
+
+	/** The next observation, or nullptr at the end of the source. */
+	mrpt::obs::CObservation::Ptr next();
+
+   private:
+	void produce();
+	RawlogSource& src_;
+	const int max_ahead_;
+	std::mutex m_;
+	std::condition_variable cv_;
+	std::deque<mrpt::obs::CObservation::Ptr> queue_;
+	int stereo_queued_ = 0;
+	bool done_ = false, stop_ = false;
+	std::thread worker_;
+};
+
+}  // namespace lsm::pipeline
