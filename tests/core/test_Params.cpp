@@ -1,4 +1,5 @@
 // Params.h: validated loading rejects what does not parse, naming section and key.
+#include "../common/ConfigErrorOf.h"
 #include <gtest/gtest.h>
 #include <mrpt/config/CConfigFileMemory.h>
 
@@ -10,21 +11,8 @@ namespace lsm
 {
 namespace
 {
-/** The message of the ConfigError `fn` throws ("" if it does not throw). */
-template <typename F>
-std::string configErrorOf(F&& fn)
-{
-	try
-	{
-		fn();
-	}
-	catch (const ConfigError& e)
-	{
-		return e.what();
-	}
-	return "";
-}
-bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+using lsm::test::configErrorOf;
+using lsm::test::contains;
 }  // namespace
 
 TEST(Params, LoadValueParsesValidValues)

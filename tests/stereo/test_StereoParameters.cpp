@@ -1,5 +1,6 @@
 // CorrelationStereo::Parameters and the disparity-algorithm factory: .ini loading, errors naming
 // section and key, save/load round trip.
+#include "../common/ConfigErrorOf.h"
 #include <gtest/gtest.h>
 #include <mrpt/config/CConfigFileMemory.h>
 
@@ -15,21 +16,8 @@ namespace
 {
 mrpt::config::CConfigFileMemory ini(const std::string& text) { return mrpt::config::CConfigFileMemory(text); }
 
-/** The message of the ConfigError `fn` throws ("" if none). */
-template <typename F>
-std::string configErrorOf(F&& fn)
-{
-	try
-	{
-		fn();
-	}
-	catch (const ConfigError& e)
-	{
-		return e.what();
-	}
-	return "";
-}
-bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+using lsm::test::configErrorOf;
+using lsm::test::contains;
 
 void load(const std::string& text)
 {
