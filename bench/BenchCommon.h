@@ -56,12 +56,13 @@ inline std::string simulateRawlog(const std::string& scene, int frames, const st
 }
 
 /** Median and nearest-rank p95 of samples (0 for none). */
-inline double percentile(std::vector<double> v, double q)
+inline double percentile(const std::vector<double>& samples, double q)
 {
-	if (v.empty()) return 0;
-	std::sort(v.begin(), v.end());
-	const size_t rank = static_cast<size_t>(std::ceil(q * v.size()));
-	return v[std::clamp<size_t>(rank, 1, v.size()) - 1];
+	if (samples.empty()) return 0;
+	std::vector<double> v(samples);
+	const size_t rank = std::clamp<size_t>(static_cast<size_t>(std::ceil(q * v.size())), 1, v.size()) - 1;
+	std::nth_element(v.begin(), v.begin() + rank, v.end());
+	return v[rank];
 }
 inline double median(const std::vector<double>& v) { return percentile(v, 0.5); }
 

@@ -6,8 +6,10 @@
 // process(), finish(). Counters: per-stage median and p95 [ms] of that run's StageTimer (the median
 // over iterations is printed in the summary), frames/s from the median frame_total, and end-to-end
 // frames/s (wall time of the run, which also holds rawlog parsing and the ICP-SLAM pose estimator).
-//  disk      - images are decoded from their PNGs during the run, as in lsm-build (MapBuilder
-//              decodes them in a background task; what the frame still waits for is `image_wait`);
+//  prefetch  - as lsm-build: a PrefetchingSource reads the rawlog and decodes the PNGs of the next
+//              frames on a background thread;
+//  disk      - a plain RawlogSource: the PNGs are decoded by MapBuilder's own background task
+//              while the frame waits for its pose; what the frame still waits for is `image_wait`;
 //  preloaded - every image is decoded (forceLoad) before the timed run: the frame time without PNG
 //              decoding, as for a live camera.
 //
@@ -21,8 +23,10 @@
 #include "BenchCommon.h"
 #include "lsm/core/FileUtils.h"
 #include "lsm/pipeline/MapBuilder.h"
+#include "lsm/pipeline/PrefetchingSource.h"
 #include "lsm/pipeline/RawlogSource.h"
 #include "lsm/registerAllClasses.h"
+#include "lsm/safety/SafetyAnalyzer.h"
 
 namespace
 {
@@ -77,9 +81,17 @@ std::map<std::string, std::vector<Run>>& runs()
 	return r;
 }
 
-void BM_Pipeline(benchmark::State& st, bool preload)
+enum class Input
 {
-	const std::string name = preload ? "preloaded" : "disk";
+	Prefetch,
+	Disk,
+	Preloaded
+};
+
+void BM_Pipeline(benchmark::State& st, Input input)
+{
+	const bool preload = input == Input::Preloaded;
+	const std::string name = preload ? "preloaded" : input == Input::Disk ? "disk" : "prefetch";
 	const mrpt::config::CConfigFileMemory cfg(data().ini);
 	auto& rs = runs()[name];
 	rs.clear();
@@ -94,7 +106,13 @@ void BM_Pipeline(benchmark::State& st, bool preload)
 		else
 		{
 			lsm::pipeline::RawlogSource src(data().rawlog);
-			while (auto o = src.next()) mb.process(o);
+			if (input == Input::Prefetch)
+			{
+				lsm::pipeline::PrefetchingSource ahead(src);
+				while (auto o = ahead.next()) mb.process(o);
+			}
+			else
+				while (auto o = src.next()) mb.process(o);
 		}
 		mb.finish();
 		Run r;
@@ -116,13 +134,48 @@ void BM_Pipeline(benchmark::State& st, bool preload)
 	st.counters["fps_frame_median"] = total > 0 ? 1000.0 / total : 0;
 	st.counters["fps_end_to_end"] = last.frames / last.wall_s;
 }
-BENCHMARK_CAPTURE(BM_Pipeline, disk, false)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
-BENCHMARK_CAPTURE(BM_Pipeline, preloaded, true)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(BM_Pipeline, prefetch, Input::Prefetch)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(BM_Pipeline, disk, Input::Disk)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(BM_Pipeline, preloaded, Input::Preloaded)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
+
+/** The safety stage split in its two steps, on the voxel window at the end of a (preloaded) run:
+ * SafetyAnalyzer::extractColumns (voxels -> column surfaces) and analyze (segmentation, planes,
+ * reachability, labels). The stage also merges the result into the run's CSafetyGridMap. */
+void BM_SafetySteps(benchmark::State& st)
+{
+	const mrpt::config::CConfigFileMemory cfg(data().ini);
+	lsm::pipeline::MapBuilder mb(cfg);
+	for (const auto& o : readAll(true)) mb.process(o);
+	mb.finish();
+	lsm::safety::SafetyAnalyzer an;
+	an.params.loadFromConfigFile(cfg, "safety");
+	const auto T = mb.framePoses().back().pose;
+	std::vector<double> extract_ms, analyze_ms;
+	for (auto _ : st)
+	{
+		const auto t0 = std::chrono::steady_clock::now();
+		const auto cols = lsm::safety::SafetyAnalyzer::extractColumns(mb.voxelMap());
+		const auto t1 = std::chrono::steady_clock::now();
+		auto a = an.analyze(cols, T.x(), T.y(), T.z());
+		const auto t2 = std::chrono::steady_clock::now();
+		benchmark::DoNotOptimize(a);
+		extract_ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+		analyze_ms.push_back(std::chrono::duration<double, std::milli>(t2 - t1).count());
+	}
+	st.counters["extract_columns_ms"] = lsm::bench::median(extract_ms);
+	st.counters["analyze_ms"] = lsm::bench::median(analyze_ms);
+	lsm::bench::report()["safety_steps"] = {{"extract_columns_median_ms", lsm::bench::median(extract_ms)},
+											{"analyze_median_ms", lsm::bench::median(analyze_ms)}};
+}
+BENCHMARK(BM_SafetySteps)->Unit(benchmark::kMillisecond);
 
 /** Median over runs of each stage's per-run median and p95; the fps target check. */
 void summary()
 {
 	auto& rep = lsm::bench::report();
+	if (rep.contains("safety_steps"))
+		std::printf("\nsafety steps on the last window: extractColumns %.2f ms, analyze %.2f ms (median)\n",
+					rep["safety_steps"]["extract_columns_median_ms"].get<double>(), rep["safety_steps"]["analyze_median_ms"].get<double>());
 	for (const auto& [name, rs] : runs())
 	{
 		if (rs.empty()) continue;

@@ -240,6 +240,29 @@ void timeInsertion(benchmark::State& st, const std::string& src, const std::stri
 			st.counters[std::string("x_vs_") + base] = it->second.median_ms / r.median_ms;
 }
 
+/** CLogOddsVoxelMap::recentre() when it moves (the window follows the robot; part of the pipeline's
+ * voxel_insert stage every quarter window): a steady-state map shifted by a quarter window + 1 voxel. */
+void BM_Recentre(benchmark::State& st)
+{
+	auto& d = data();
+	auto prefilled = d.makeOurs(true);
+	for (int f = 0; f < kPrefillFrames; ++f) prefilled.insertPointCloud(d.frames[f].gt, d.frames[f].origin);
+	const double shift_m = (d.window.nx / 4 + 1) * d.window.resolution_m;
+	std::vector<double> ms;
+	for (auto _ : st)
+	{
+		auto map = std::make_unique<CLogOddsVoxelMap>(prefilled);
+		const auto t0 = std::chrono::steady_clock::now();
+		const bool moved = map->recentre(d.centre_x + shift_m, d.centre_y);
+		const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+		if (!moved) st.SkipWithError("recentre() did not move");
+		st.SetIterationTime(s);
+		ms.push_back(1e3 * s);
+	}
+	st.counters["median_ms"] = lsm::bench::median(ms);
+	lsm::bench::report()["recentre_median_ms"] = lsm::bench::median(ms);
+}
+
 void registerAll()
 {
 	auto& d = data();
@@ -302,12 +325,14 @@ void registerAll()
 			reg("ours_no_margin", nm, std::function<void(CLogOddsVoxelMap&, int)>(nm.insert), 0);
 		}
 	}
+	benchmark::RegisterBenchmark("BM_Recentre", BM_Recentre)->UseManualTime()->Unit(benchmark::kMillisecond);
 }
 
 /** Prints the side-by-side table and the ratios, and adds them to the report. */
 void summary()
 {
 	auto& rep = lsm::bench::report();
+	if (rep.contains("recentre_median_ms")) std::printf("\nrecentre (window moves by a quarter): %.2f ms median\n", rep["recentre_median_ms"].get<double>());
 	std::printf("\n%-8s %-7s %-20s %10s %10s %9s %9s %12s\n", "cloud", "state", "map", "median_ms", "p95_ms", "points", "memory_MB", "x_slower_than_ours");
 	for (const std::string src : {"gt", "sgbm"})
 		for (const std::string state : {"fresh", "steady"})
