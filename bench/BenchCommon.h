@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace lsm::bench
@@ -75,6 +76,16 @@ inline double loadAverage1()
 	return l;
 }
 
+/** CPU model (from /proc/cpuinfo) and count, for the report. */
+inline nlohmann::json machine()
+{
+	std::ifstream f("/proc/cpuinfo");
+	std::string line, model;
+	while (model.empty() && std::getline(f, line))
+		if (line.rfind("model name", 0) == 0) model = line.substr(line.find(':') + 2);
+	return {{"cpu", model}, {"cpus", std::thread::hardware_concurrency()}};
+}
+
 /** The summary written by `--report=FILE` (and printed): benchmarks add their entries here. */
 inline nlohmann::json& report()
 {
@@ -103,6 +114,7 @@ int benchMain(int argc, char** argv, Register registerClasses, Summary summary)
 		registerClasses();
 		benchmark::Initialize(&n, args.data());
 		if (benchmark::ReportUnrecognizedArguments(n, args.data())) return 1;
+		report()["machine"] = machine();
 		report()["load_average_1min_before"] = loadAverage1();
 		benchmark::RunSpecifiedBenchmarks();
 		benchmark::Shutdown();

@@ -194,6 +194,8 @@ void summary()
 		rep["pipeline"][name]["frames"] = rs.front().frames;
 		rep["pipeline"][name]["frames_per_s_median"] = f;
 		rep["pipeline"][name]["frames_per_s_end_to_end"] = e;
+		rep["pipeline"][name]["target_frames_per_s"] = 20;
+		rep["pipeline"][name]["met"] = f >= 20;
 		std::printf("SUMMARY %s: %.1f frames/s (median frame_total), %.1f frames/s end to end (target >= 20: %s)\n", name.c_str(), f, e,
 					f >= 20 ? "met" : "NOT met");
 	}

@@ -350,10 +350,15 @@ void summary()
 													  {"points", r.points}, {"ratio_to_ours", ratio}};
 			}
 			if (ours == results().end()) continue;
-			for (const char* base : {"octomap", "mrpt"})
+			for (const std::string base : {"octomap", "mrpt"})
 				if (const auto b = results().find(key(src, state, base)); b != results().end())
-					std::printf("SUMMARY %s/%s: %s/ours = %.1fx (target %s)\n", src.c_str(), state.c_str(), base, b->second.median_ms / ours->second.median_ms,
-								std::string(base) == "octomap" ? ">= 10x" : "> 1x");
+				{
+					const double ratio = b->second.median_ms / ours->second.median_ms, target = base == "octomap" ? 10.0 : 1.0;
+					const bool met = base == "octomap" ? ratio >= target : ratio > target;
+					std::printf("SUMMARY %s/%s: %s/ours = %.2fx (target %s %.0fx: %s)\n", src.c_str(), state.c_str(), base.c_str(), ratio,
+								base == "octomap" ? ">=" : ">", target, met ? "met" : "NOT met");
+					rep["targets"][src][state][base + "_over_ours"] = {{"ratio", ratio}, {"target", target}, {"met", met}};
+				}
 		}
 }
 }  // namespace
