@@ -314,8 +314,8 @@ void registerAll()
 				b->UseManualTime()->Unit(benchmark::kMillisecond);
 				if (iterations > 0) b->Iterations(iterations);
 			};
-			// OctoMap's steady-state maps are prefilled with discretize = true (the same tree up to
-			// the order of updates, 10x faster to build); the timed insertion uses each variant.
+			// OctoMap's steady-state maps are prefilled with discretize = true (rays to end-cell
+			// centres: nearly the same tree, 2-3x faster to build); the timed insertion uses each variant.
 			reg("octomap", octomap_raw, std::function<void(octomap::OcTree&, int)>(octomap_disc.insert), 3);
 			reg("octomap_discretize", octomap_disc, std::function<void(octomap::OcTree&, int)>(octomap_disc.insert), 5);
 			reg("mrpt", mrpt_grid, std::function<void(mrpt::maps::COccupancyGridMap3D&, int)>(mrpt_grid.insert), 10);

@@ -22,7 +22,7 @@ void writeTum(const std::string& path, const TimedPoses& poses)
 	for (const auto& tp : poses)
 	{
 		const mrpt::poses::CPose3DQuat q(tp.pose);
-		s << std::setprecision(6) << tp.t << ' ' << std::setprecision(6) << q.x() << ' ' << q.y() << ' ' << q.z() << ' '
+		s << std::setprecision(9) << tp.t << ' ' << std::setprecision(6) << q.x() << ' ' << q.y() << ' ' << q.z() << ' '
 		  << std::setprecision(9) << q.quat().x() << ' ' << q.quat().y() << ' ' << q.quat().z() << ' ' << q.quat().r() << '\n';
 	}
 	writeTextFileAtomically(path, s.str());
