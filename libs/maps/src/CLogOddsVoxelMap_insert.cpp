@@ -58,25 +58,41 @@ void CLogOddsVoxelMap::castMisses(const mrpt::math::TPoint3D& from, int ex, int 
 	}
 	// Parameters are in units of the segment d, measured from the (clipped) start p. Stop at the
 	// end voxel, or at the first voxel entered beyond the free-space end (margin before the point).
-	const int target[3] = {ex, ey, ez};
+	// Hot loop: everything in locals (no member reloads through `this`), the linear index stepped by
+	// the axis stride instead of recomputed, and the end voxel compared by its linear index.
 	const double full_len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
 	const double t_stop = 1.0 - t0 - (full_len > 0 ? margin_m / full_len : 0.0);
+	const ptrdiff_t stride[3] = {1, static_cast<ptrdiff_t>(n[0]), static_cast<ptrdiff_t>(n[0]) * n[1]};
+	const ptrdiff_t vstep[3] = {step[0] * stride[0], step[1] * stride[1], step[2] * stride[2]};
+	const ptrdiff_t target = static_cast<ptrdiff_t>(g.linear(ex, ey, ez));
+	ptrdiff_t v = static_cast<ptrdiff_t>(g.linear(idx[0], idx[1], idx[2]));
+	// Voxels left before the ray leaves the grid along each axis.
+	int left[3];
+	for (int a = 0; a < 3; ++a) left[a] = step[a] > 0 ? n[a] - 1 - idx[a] : idx[a];
+	uint16_t* const stamp = stamp_.data();
+	int8_t* const cells = cells_.data();
+	const uint16_t now = step_;
+	const int lo_clamp = clamp_min_, dec = miss_dec_;
+	double tx = tMax[0], ty = tMax[1], tz = tMax[2];
 	double t_entry = 0.0;
-	for (int guard = 0; guard < n[0] + n[1] + n[2]; ++guard)
+	for (;;)
 	{
-		if (t_entry > t_stop) return;
-		if (idx[0] == target[0] && idx[1] == target[1] && idx[2] == target[2]) return;
-		const size_t v = g.linear(idx[0], idx[1], idx[2]);
-		if (stamp_[v] != step_)
+		if (t_entry > t_stop || v == target) return;
+		if (stamp[v] != now)
 		{
-			stamp_[v] = step_;
-			cells_[v] = static_cast<int8_t>(std::max<int>(clamp_min_, cells_[v] - miss_dec_));
+			stamp[v] = now;
+			const int c = cells[v] - dec;
+			cells[v] = static_cast<int8_t>(c < lo_clamp ? lo_clamp : c);
 		}
-		const int a = tMax[0] < tMax[1] ? (tMax[0] < tMax[2] ? 0 : 2) : (tMax[1] < tMax[2] ? 1 : 2);
-		t_entry = tMax[a];
-		idx[a] += step[a];
-		if (idx[a] < 0 || idx[a] >= n[a]) return;
-		tMax[a] += tDelta[a];
+		const int a = tx < ty ? (tx < tz ? 0 : 2) : (ty < tz ? 1 : 2);
+		if (left[a]-- == 0) return;
+		v += vstep[a];
+		if (a == 0)
+			t_entry = tx, tx += tDelta[0];
+		else if (a == 1)
+			t_entry = ty, ty += tDelta[1];
+		else
+			t_entry = tz, tz += tDelta[2];
 	}
 }
 
@@ -109,13 +125,16 @@ size_t CLogOddsVoxelMap::insertPointCloud(const std::vector<mrpt::math::TPoint3D
 		for (int a = 0; a < 3; ++a)
 		{
 			int8_t& o = offsets_[3 * v + a];
-			o = static_cast<int8_t>(std::clamp(std::lround(o + (off[a] - o) / w), -127L, 127L));
+			const float m = o + (off[a] - o) / w;
+			const int q = static_cast<int>(m + (m >= 0 ? 0.5f : -0.5f));  // lround, inlined
+			o = static_cast<int8_t>(q > 127 ? 127 : (q < -127 ? -127 : q));
 		}
 	}
 	for (size_t h = 0; h < hit_voxels.size(); ++h)
 	{
 		const int ix = hit_idx[3 * h], iy = hit_idx[3 * h + 1], iz = hit_idx[3 * h + 2];
-		const double range = std::sqrt(std::pow(g.centreX(ix) - s.x, 2) + std::pow(g.centreY(iy) - s.y, 2) + std::pow(g.centreZ(iz) - s.z, 2));
+		const double rx = g.centreX(ix) - s.x, ry = g.centreY(iy) - s.y, rz = g.centreZ(iz) - s.z;
+		const double range = std::sqrt(rx * rx + ry * ry + rz * rz);
 		castMisses(s, ix, iy, iz, insertionOptions.free_margin_m + insertionOptions.free_margin_rel * range);
 	}
 	for (size_t v : hit_voxels) cells_[v] = static_cast<int8_t>(std::min<int>(clamp_max_, cells_[v] + hit_inc_));
