@@ -124,6 +124,25 @@ TEST(CLogOddsVoxelMap, AVoxelHitInAStepIsNotDecrementedAndMissesCountOnce)
 	EXPECT_EQ(m.logOdds(g.toIx(0.525), g.toIy(0.025), g.toIz(1.025)), -5);	// on both rays: one miss
 }
 
+TEST(CLogOddsVoxelMap, VoteLetsTheRaysOutvoteAStrayPointInFrontOfASurface)
+{
+	// A (three points in one voxel) lies behind B (one point) on the same ray from s.
+	const TPoint3D s(0.025, 0.025, 1.025);
+	const TPoint3Df A1(2.02f, 0.02f, 1.02f), A2(2.025f, 0.025f, 1.025f), A3(2.03f, 0.03f, 1.03f), B(1.025f, 0.025f, 1.025f);
+	for (double ratio : {0.0, 2.0, 3.0, 4.0})
+	{
+		CLogOddsVoxelMap m;
+		m.insertionOptions.vote_ratio = ratio;
+		const auto& g = m.geometry();
+		m.insertPointCloud({A1, A2, A3, B}, s);
+		// The ray to A carries A's 3 points through B's voxel (1 point): B loses when 3 > ratio * 1.
+		const int expect_b = (ratio > 0 && 3 > ratio) ? -5 : 14;
+		EXPECT_EQ(m.logOdds(g.toIx(B.x), g.toIy(B.y), g.toIz(B.z)), expect_b) << "ratio " << ratio;
+		EXPECT_EQ(m.logOdds(g.toIx(A2.x), g.toIy(A2.y), g.toIz(A2.z)), 14) << "nothing passes through A";
+		EXPECT_EQ(m.logOdds(g.toIx(0.525), g.toIy(0.025), g.toIz(1.025)), -5) << "free voxels: one miss";
+	}
+}
+
 TEST(CLogOddsVoxelMap, ClampsAndBecomesOccupiedAfterRepeatedHits)
 {
 	CLogOddsVoxelMap m;

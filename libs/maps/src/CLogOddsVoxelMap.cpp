@@ -52,7 +52,7 @@ IMPLEMENTS_SERIALIZABLE(CLogOddsVoxelMap, CMetricMap, lsm)
 
 void CLogOddsVoxelMap::TInsertionOptions::loadFromConfigFile(const mrpt::config::CConfigFileBase& cfg, const std::string& section)
 {
-	requireKnownKeys(cfg, section, {"hit_prob", "miss_prob", "clamp_min_prob", "clamp_max_prob", "occupied_prob", "max_range_m", "decorrelate", "free_margin_m", "free_margin_rel"});
+	requireKnownKeys(cfg, section, {"hit_prob", "miss_prob", "clamp_min_prob", "clamp_max_prob", "occupied_prob", "max_range_m", "decorrelate", "free_margin_m", "free_margin_rel", "vote_ratio"});
 	LSM_LOAD_PARAM(hit_prob);
 	LSM_LOAD_PARAM(miss_prob);
 	LSM_LOAD_PARAM(clamp_min_prob);
@@ -62,6 +62,7 @@ void CLogOddsVoxelMap::TInsertionOptions::loadFromConfigFile(const mrpt::config:
 	LSM_LOAD_PARAM(decorrelate);
 	LSM_LOAD_PARAM(free_margin_m);
 	LSM_LOAD_PARAM(free_margin_rel);
+	LSM_LOAD_PARAM(vote_ratio);
 	requireInRange(section, "hit_prob", hit_prob, 0.51, 0.999);
 	requireInRange(section, "miss_prob", miss_prob, 0.001, 0.49);
 	requireInRange(section, "clamp_min_prob", clamp_min_prob, 0.001, 0.5);
@@ -70,6 +71,7 @@ void CLogOddsVoxelMap::TInsertionOptions::loadFromConfigFile(const mrpt::config:
 	requirePositive(section, "max_range_m", max_range_m);
 	requireInRange(section, "free_margin_m", free_margin_m, 0, 5);
 	requireInRange(section, "free_margin_rel", free_margin_rel, 0, 1);
+	requireInRange(section, "vote_ratio", vote_ratio, 0, 1000);
 }
 
 void CLogOddsVoxelMap::TInsertionOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const
@@ -83,6 +85,7 @@ void CLogOddsVoxelMap::TInsertionOptions::saveToConfigFile(mrpt::config::CConfig
 	MRPT_SAVE_CONFIG_VAR_COMMENT(decorrelate, "one point per voxel per time step");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(free_margin_m, "free space ends this far before a point [m]");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(free_margin_rel, "plus this fraction of the range");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(vote_ratio, "per-step vote: a hit voxel is missed when its rays carry > ratio x its points (0 = off)");
 }
 
 mrpt::maps::CLogOddsGridMapLUT<int8_t>& CLogOddsVoxelMap::lut()
@@ -122,6 +125,8 @@ void CLogOddsVoxelMap::internal_clear()
 	hits_.assign(n, 0);
 	offsets_.assign(3 * n, 0);
 	stamp_.assign(n, 0);
+	step_points_.clear();  // allocated by the first insertion that votes
+	step_pass_.clear();
 	step_ = 0;
 }
 
@@ -155,7 +160,7 @@ size_t CLogOddsVoxelMap::countOccupied() const
 
 size_t CLogOddsVoxelMap::memoryBytes() const
 {
-	return cells_.size() + hits_.size() + offsets_.size() + stamp_.size() * sizeof(uint16_t);
+	return cells_.size() + hits_.size() + offsets_.size() + stamp_.size() * sizeof(uint16_t) + step_points_.size() + step_pass_.size() * sizeof(uint16_t);
 }
 
 bool CLogOddsVoxelMap::isEmpty() const { return countOccupied() == 0; }

@@ -30,7 +30,8 @@ double clipToBox(const double p[3], const double d[3], const double lo[3], const
 }
 }  // namespace
 
-void CLogOddsVoxelMap::castMisses(const mrpt::math::TPoint3D& from, int ex, int ey, int ez, double margin_m)
+template <bool Vote>
+void CLogOddsVoxelMap::castMisses(const mrpt::math::TPoint3D& from, int ex, int ey, int ez, double margin_m, uint16_t weight)
 {
 	const auto& g = geom_;
 	const double r = g.resolution_m;
@@ -72,6 +73,8 @@ void CLogOddsVoxelMap::castMisses(const mrpt::math::TPoint3D& from, int ex, int 
 	uint16_t* const stamp = stamp_.data();
 	int8_t* const cells = cells_.data();
 	const uint16_t now = step_;
+	uint8_t* const points = Vote ? step_points_.data() : nullptr;
+	uint16_t* const pass = Vote ? step_pass_.data() : nullptr;
 	const int lo_clamp = clamp_min_, dec = miss_dec_;
 	double tx = tMax[0], ty = tMax[1], tz = tMax[2];
 	double t_entry = 0.0;
@@ -83,6 +86,11 @@ void CLogOddsVoxelMap::castMisses(const mrpt::math::TPoint3D& from, int ex, int 
 			stamp[v] = now;
 			const int c = cells[v] - dec;
 			cells[v] = static_cast<int8_t>(c < lo_clamp ? lo_clamp : c);
+			if constexpr (Vote) points[v] = 0;	// missed, not hit, in this step
+		}
+		else if constexpr (Vote)
+		{
+			if (points[v]) pass[v] = static_cast<uint16_t>(std::min<int>(65535, pass[v] + weight));
 		}
 		const int a = tx < ty ? (tx < tz ? 0 : 2) : (ty < tz ? 1 : 2);
 		if (left[a]-- == 0) return;
@@ -103,6 +111,8 @@ size_t CLogOddsVoxelMap::insertPointCloud(const std::vector<mrpt::math::TPoint3D
 	const auto& g = geom_;
 	const double max_r2 = insertionOptions.max_range_m * insertionOptions.max_range_m;
 	const float k = static_cast<float>(256.0 / g.resolution_m);
+	const bool vote = insertionOptions.vote_ratio > 0;
+	if (vote && step_points_.size() != g.count()) step_points_.assign(g.count(), 0), step_pass_.assign(g.count(), 0);
 	std::vector<size_t> hit_voxels;
 	std::vector<int> hit_idx;
 	hit_voxels.reserve(pts.size() / 4);
@@ -117,6 +127,11 @@ size_t CLogOddsVoxelMap::insertPointCloud(const std::vector<mrpt::math::TPoint3D
 		// point still refines the voxel's mean point.
 		const bool first = stamp_[v] != step_;
 		if (first) stamp_[v] = step_;
+		if (vote)
+		{
+			if (first) step_points_[v] = 0, step_pass_[v] = 0;
+			if (step_points_[v] < 255) ++step_points_[v];
+		}
 		if (first || !insertionOptions.decorrelate) hit_voxels.push_back(v), hit_idx.insert(hit_idx.end(), {ix, iy, iz});
 		// Running mean of the hit offsets (saturating weight keeps it adaptive).
 		const uint8_t w = hits_[v] = static_cast<uint8_t>(std::min(hits_[v] + 1, 16));
@@ -135,9 +150,23 @@ size_t CLogOddsVoxelMap::insertPointCloud(const std::vector<mrpt::math::TPoint3D
 		const int ix = hit_idx[3 * h], iy = hit_idx[3 * h + 1], iz = hit_idx[3 * h + 2];
 		const double rx = g.centreX(ix) - s.x, ry = g.centreY(iy) - s.y, rz = g.centreZ(iz) - s.z;
 		const double range = std::sqrt(rx * rx + ry * ry + rz * rz);
-		castMisses(s, ix, iy, iz, insertionOptions.free_margin_m + insertionOptions.free_margin_rel * range);
+		const double margin = insertionOptions.free_margin_m + insertionOptions.free_margin_rel * range;
+		if (vote)
+			castMisses<true>(s, ix, iy, iz, margin, step_points_[hit_voxels[h]]);
+		else
+			castMisses<false>(s, ix, iy, iz, margin, 1);
 	}
-	for (size_t v : hit_voxels) cells_[v] = static_cast<int8_t>(std::min<int>(clamp_max_, cells_[v] + hit_inc_));
+	const double ratio = insertionOptions.vote_ratio;
+	for (size_t v : hit_voxels)
+	{
+		if (vote && step_pass_[v] > ratio * step_points_[v])
+		{
+			// Outvoted: more point weight passed through than ended here in this step.
+			cells_[v] = static_cast<int8_t>(std::max<int>(clamp_min_, cells_[v] - miss_dec_));
+			continue;
+		}
+		cells_[v] = static_cast<int8_t>(std::min<int>(clamp_max_, cells_[v] + hit_inc_));
+	}
 	return hit_voxels.size();
 }
 

@@ -12,7 +12,7 @@
 
 namespace lsm
 {
-uint8_t CLogOddsVoxelMap::serializeGetVersion() const { return 1; }
+uint8_t CLogOddsVoxelMap::serializeGetVersion() const { return 2; }
 
 void CLogOddsVoxelMap::serializeTo(mrpt::serialization::CArchive& out) const
 {
@@ -20,22 +20,27 @@ void CLogOddsVoxelMap::serializeTo(mrpt::serialization::CArchive& out) const
 	const auto& o = insertionOptions;
 	out << o.hit_prob << o.miss_prob << o.clamp_min_prob << o.clamp_max_prob << o.occupied_prob << o.max_range_m << o.decorrelate;
 	out << o.free_margin_m << o.free_margin_rel;  // v1
+	out << o.vote_ratio;  // v2
 	out << cells_ << hits_ << offsets_;
 	out << genericMapParams;
 }
 
 void CLogOddsVoxelMap::serializeFrom(mrpt::serialization::CArchive& in, uint8_t version)
 {
-	if (version > 1) MRPT_THROW_UNKNOWN_SERIALIZATION_VERSION(version);
+	if (version > 2) MRPT_THROW_UNKNOWN_SERIALIZATION_VERSION(version);
 	in >> geom_.nx >> geom_.ny >> geom_.nz >> geom_.resolution_m >> geom_.x0 >> geom_.y0 >> geom_.z0;
 	auto& o = insertionOptions;
 	in >> o.hit_prob >> o.miss_prob >> o.clamp_min_prob >> o.clamp_max_prob >> o.occupied_prob >> o.max_range_m >> o.decorrelate;
 	if (version >= 1) in >> o.free_margin_m >> o.free_margin_rel;
+	o.vote_ratio = 0.0;
+	if (version >= 2) in >> o.vote_ratio;
 	in >> cells_ >> hits_ >> offsets_;
 	in >> genericMapParams;
 	if (cells_.size() != geom_.count() || hits_.size() != geom_.count() || offsets_.size() != 3 * geom_.count())
 		throw std::runtime_error("CLogOddsVoxelMap: serialized arrays do not match the grid size");
 	stamp_.assign(geom_.count(), 0);
+	step_points_.assign(geom_.count(), 0);
+	step_pass_.assign(geom_.count(), 0);
 	step_ = 0;
 	updateThresholds();
 }

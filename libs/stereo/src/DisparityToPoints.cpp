@@ -2,6 +2,7 @@
 
 #include <mrpt/config/CConfigFileBase.h>
 
+#include <cmath>
 #include <stdexcept>
 
 #include "lsm/core/Params.h"
@@ -46,11 +47,13 @@ struct Transform
 
 void DisparityToPoints::Parameters::loadFromConfigFile(const mrpt::config::CConfigFileBase& cfg, const std::string& section)
 {
-	requireKnownKeys(cfg, section, {"step_px", "border_px", "min_range_m", "max_range_m"});
+	requireKnownKeys(cfg, section, {"step_px", "border_px", "min_range_m", "max_range_m", "max_height_sigma_m", "disparity_sigma_px"});
 	LSM_LOAD_PARAM(step_px);
 	LSM_LOAD_PARAM(border_px);
 	LSM_LOAD_PARAM(min_range_m);
 	LSM_LOAD_PARAM(max_range_m);
+	LSM_LOAD_PARAM(max_height_sigma_m);
+	LSM_LOAD_PARAM(disparity_sigma_px);
 	validate(section);
 }
 
@@ -60,6 +63,8 @@ void DisparityToPoints::Parameters::saveToConfigFile(mrpt::config::CConfigFileBa
 	MRPT_SAVE_CONFIG_VAR_COMMENT(border_px, "pixels skipped at each image edge");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(min_range_m, "nearest point kept, distance from the camera [m]");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(max_range_m, "farthest point kept, distance from the camera [m]");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(max_height_sigma_m, "drop points whose height error from disparity_sigma_px exceeds this [m], 0 = off");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(disparity_sigma_px, "expected disparity error of the matcher [px]");
 }
 
 void DisparityToPoints::Parameters::validate(const std::string& section) const
@@ -68,6 +73,8 @@ void DisparityToPoints::Parameters::validate(const std::string& section) const
 	requireInRange(section, "border_px", border_px, 0, 1000);
 	requireInRange(section, "min_range_m", min_range_m, 0, 1e6);
 	requireInRange(section, "max_range_m", max_range_m, min_range_m + 1e-9, 1e6);
+	requireInRange(section, "max_height_sigma_m", max_height_sigma_m, 0, 100);
+	requireInRange(section, "disparity_sigma_px", disparity_sigma_px, 1e-6, 100);
 }
 
 DisparityToPoints::DisparityToPoints() : DisparityToPoints(Parameters()) {}
@@ -92,6 +99,9 @@ void DisparityToPoints::compute(const cv::Mat& disparity_px, const StereoRig& ri
 	const float cx = static_cast<float>(rig.cx), cy = static_cast<float>(rig.cy);
 	const float min2 = static_cast<float>(p_.min_range_m * p_.min_range_m), max2 = static_cast<float>(p_.max_range_m * p_.max_range_m);
 	const int b = p_.border_px, s = p_.step_px;
+	// Height error of a point = |vertical offset from the camera| * Z / (f B) * sigma_d (see Parameters).
+	const bool gate = p_.max_height_sigma_m > 0;
+	const float gate_k = static_cast<float>(p_.disparity_sigma_px / (rig.fx * rig.baseline_m)), gate_max = static_cast<float>(p_.max_height_sigma_m);
 	out.points.reserve(static_cast<size_t>((rig.width / s + 1) * (rig.height / s + 1)));
 	out.pixels.reserve(out.points.capacity());
 	for (int r = b; r < rig.height - b; r += s)
@@ -105,7 +115,9 @@ void DisparityToPoints::compute(const cv::Mat& disparity_px, const StereoRig& ri
 			const float z = fB / d[c], x = (static_cast<float>(c) - cx) * invFx * z, y = yPerZ * z;
 			const float range2 = x * x + y * y + z * z;
 			if (range2 < min2 || range2 > max2) continue;
-			out.points.push_back(T.apply(x, y, z));
+			const auto q = T.apply(x, y, z);
+			if (gate && std::abs(q.z - T.t[2]) * z * gate_k > gate_max) continue;
+			out.points.push_back(q);
 			out.pixels.push_back(r * rig.width + c);
 		}
 	}

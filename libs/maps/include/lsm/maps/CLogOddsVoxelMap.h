@@ -64,6 +64,13 @@ class CLogOddsVoxelMap : public mrpt::maps::CMetricMap
 		double free_margin_m = 0.10;
 		double free_margin_rel = 0.03;
 		bool decorrelate = true;  //!< one point per voxel per time step (paper's rule)
+		/** Per-step vote (0 = off, the plain rule: a voxel hit in a step is never missed in it).
+		 * Otherwise a voxel that points end in gets the miss instead of the hit when the rays passing
+		 * through it in this step carry more than vote_ratio times its own point count (a ray
+		 * carries the point count of its end voxel). Stereo depth noise scatters a few points in
+		 * front of every surface; with the plain rule each of them wins against the many rays
+		 * through it, and walls grow towards the camera. */
+		double vote_ratio = 0.0;
 
 		void loadFromConfigFile(const mrpt::config::CConfigFileBase& cfg, const std::string& section) override;
 		void saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const override;
@@ -114,13 +121,16 @@ class CLogOddsVoxelMap : public mrpt::maps::CMetricMap
 
    private:
 	void updateThresholds();
-	void castMisses(const mrpt::math::TPoint3D& from, int ex, int ey, int ez, double margin_m);
+	template <bool Vote>
+	void castMisses(const mrpt::math::TPoint3D& from, int ex, int ey, int ez, double margin_m, uint16_t weight);
 
 	VoxelGridGeometry geom_;
 	std::vector<int8_t> cells_;
 	std::vector<uint8_t> hits_;	 //!< hit count (saturating) for the mean point
 	std::vector<int8_t> offsets_;  //!< 3 per voxel: mean hit offset from the centre, res/256 units
 	std::vector<uint16_t> stamp_;  //!< last time step that touched the voxel (hit or miss)
+	std::vector<uint8_t> step_points_;	//!< vote: points ending in the voxel in step stamp_ (0 = missed)
+	std::vector<uint16_t> step_pass_;  //!< vote: point weight of the rays through it in that step
 	uint16_t step_ = 0;
 	int8_t hit_inc_ = 14, miss_dec_ = 5, clamp_min_ = -32, clamp_max_ = 55, occ_threshold_ = 22;
 	static mrpt::maps::CLogOddsGridMapLUT<int8_t>& lut();

@@ -53,6 +53,13 @@ class DisparityToPoints
 		int border_px = 0;	//!< skip this many pixels at each image edge, [0, 1000]
 		double min_range_m = 0.3;  //!< nearest point kept, distance from the camera centre [m], >= 0
 		double max_range_m = 10.0;	//!< farthest point kept [m], > min_range_m
+		/** Precision gate: a point is dropped when the height error that a disparity error of
+		 * disparity_sigma_px causes along its ray exceeds this [m] (0 = off). The height is the target
+		 * frame's z (map or robot frame: up). The error is (camera height above the point) * Z /
+		 * (f * baseline) * disparity_sigma_px, so far ground goes first while walls at the same range
+		 * stay: the far ground waits until the robot sees it from closer. */
+		double max_height_sigma_m = 0.0;
+		double disparity_sigma_px = 0.25;  //!< expected disparity error of the matcher [px], > 0
 
 		void loadFromConfigFile(const mrpt::config::CConfigFileBase& cfg, const std::string& section) override;
 		void saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const override;
