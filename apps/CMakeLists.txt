@@ -1,3 +1,5 @@
 add_subdirectory(lsm-eval)
 add_subdirectory(lsm-sim)
 add_subdirectory(lsm-build)
+add_subdirectory(lsm-import)
+add_subdirectory(lsm-live)

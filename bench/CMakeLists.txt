@@ -18,3 +18,9 @@ foreach(b bench_voxels bench_pipeline)
 endforeach()
 target_include_directories(bench_voxels SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 target_link_libraries(bench_voxels PRIVATE ${OCTOMAP_LIBRARIES})
+
+# bench_motion: the motion-cue drop-off detector per step at 640x480 (frames rendered in-process).
+add_executable(bench_motion bench_motion.cpp)
+target_link_libraries(bench_motion PRIVATE lsm::all benchmark::benchmark nlohmann_json::nlohmann_json opencv_imgproc opencv_ximgproc)
+target_compile_definitions(bench_motion PRIVATE LSM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" LSM_SIM_BIN="$<TARGET_FILE:lsm-sim>")
+lsm_apply_common_options(bench_motion)

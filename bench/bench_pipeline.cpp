@@ -154,7 +154,7 @@ void BM_SafetySteps(benchmark::State& st)
 	for (auto _ : st)
 	{
 		const auto t0 = std::chrono::steady_clock::now();
-		const auto cols = lsm::safety::SafetyAnalyzer::extractColumns(mb.voxelMap());
+		const auto cols = lsm::safety::SafetyAnalyzer::extractColumns(*mb.voxelMap());
 		const auto t1 = std::chrono::steady_clock::now();
 		auto a = an.analyze(cols, T.x(), T.y(), T.z());
 		const auto t2 = std::chrono::steady_clock::now();

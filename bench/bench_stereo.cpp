@@ -1,8 +1,12 @@
 // Google Benchmark: correlation stereo (CS) at 640x480 on the Middlebury cones pair resized (the
 // target is >= 20 frames/s for the whole CS stage on 2 cores), with the raw OpenCV matchers as
-// the library baseline in the same run.
+// the library baseline in the same run; segmentation stereo (SS): its segmentation step with
+// ximgproc (baseline) vs the own implementation, and the whole SS compute (target <= ~60 ms per
+// 640x480 frame) with per-step mean times as counters (BM_SS_World: rendered ground + wall pair,
+// robot-frame planes; BM_SS_Disparity: cones, general planes).
 // Run: build/bin/bench_stereo   (Release build). Times are wall-clock (OpenCV runs threads).
 #include <benchmark/benchmark.h>
+#include <ctime>
 #include <mrpt/img/CImage.h>
 #include <mrpt/obs/CObservationStereoImages.h>
 
@@ -10,8 +14,11 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "SsTestScene.h"
 #include "StereoTestData.h"
 #include "lsm/stereo/CorrelationStereo.h"
+#include "lsm/stereo/GraphSegmenter.h"
+#include "lsm/stereo/SegmentationStereo.h"
 #include "lsm/stereo/DisparityToPoints.h"
 #include "lsm/stereo/StereoRectifier.h"
 
@@ -179,6 +186,66 @@ void BM_CS_Frame(benchmark::State& st)
 	setRate(st);
 }
 BENCHMARK(BM_CS_Frame)->ArgName("unrectified")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+/** Step (i) of SS: Felzenszwalb-Huttenlocher on the 640x480 cones image, library baseline vs own. */
+void runSegmenter(benchmark::State& st, lsm::stereo::GraphSegmenter::Backend b)
+{
+	const lsm::stereo::SegmentationStereo::Parameters p;
+	const lsm::stereo::GraphSegmenter seg(b, p.seg_sigma, p.seg_k, p.seg_min_size);
+	cv::Mat labels;
+	int n = 0;
+	const std::clock_t cpu0 = std::clock();
+	for (auto _ : st) n = seg.segment(pair().left, labels);
+	st.counters["cpu_ms"] = 1000.0 * (std::clock() - cpu0) / CLOCKS_PER_SEC / std::max<int64_t>(1, st.iterations());
+	st.counters["segments"] = n;
+	setRate(st);
+}
+void BM_SS_Segmentation_XImgProc(benchmark::State& st) { runSegmenter(st, lsm::stereo::GraphSegmenter::Backend::XImgProc); }
+BENCHMARK(BM_SS_Segmentation_XImgProc)->Unit(benchmark::kMillisecond)->UseRealTime();
+void BM_SS_Segmentation_Own(benchmark::State& st) { runSegmenter(st, lsm::stereo::GraphSegmenter::Backend::Own); }
+BENCHMARK(BM_SS_Segmentation_Own)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+/** The whole SS compute at 640x480 with per-step means [ms] as counters. world: the rendered
+ * ground + wall pair (robot rig, plane_model = world); else cones resized (plane_model = disparity). */
+void runSS(benchmark::State& st, bool world)
+{
+	static const auto scene = lsm::stereo::testdata::renderTwoPlaneScene(kW, kH);
+	lsm::stereo::SegmentationStereo::Parameters p;
+	p.plane_model = world ? "world" : "disparity";
+	lsm::stereo::SegmentationStereo ss(p, std::make_unique<CorrelationStereo>(CorrelationStereo::Matcher::SGBM, CorrelationStereo::Parameters()));
+	if (world) ss.setRig(scene.rig);
+	const cv::Mat& l = world ? scene.left : pair().left;
+	const cv::Mat& r = world ? scene.right : pair().right;
+	cv::Mat d;
+	lsm::stereo::SegmentationStereo::StepTimes sum;
+	int n = 0;
+	const std::clock_t cpu0 = std::clock();
+	for (auto _ : st)
+	{
+		ss.compute(l, r, d);
+		const auto& t = ss.lastTimes();
+		sum.segmentation_ms += t.segmentation_ms, sum.initial_disparity_ms += t.initial_disparity_ms, sum.segments_ms += t.segments_ms;
+		sum.plane_fit_ms += t.plane_fit_ms, sum.clustering_support_ms += t.clustering_support_ms, sum.cost_ms += t.cost_ms;
+		sum.graph_cut_ms += t.graph_cut_ms, sum.output_ms += t.output_ms, ++n;
+	}
+	const auto& t = ss.lastTimes();
+	st.counters["cpu_ms_all_threads"] = 1000.0 * (std::clock() - cpu0) / CLOCKS_PER_SEC / n;  // process CPU time per frame
+	st.counters["segmentation_ms"] = sum.segmentation_ms / n;
+	st.counters["initial_cs_ms"] = sum.initial_disparity_ms / n;
+	st.counters["segment_table_ms"] = sum.segments_ms / n;
+	st.counters["plane_fit_ms"] = sum.plane_fit_ms / n;
+	st.counters["support_cluster_ms"] = sum.clustering_support_ms / n;
+	st.counters["cost_ms"] = sum.cost_ms / n;
+	st.counters["graph_cut_ms"] = sum.graph_cut_ms / n;
+	st.counters["output_ms"] = sum.output_ms / n;
+	st.counters["segments"] = t.segments;
+	st.counters["planes"] = t.planes;
+	setRate(st);
+}
+void BM_SS_World(benchmark::State& st) { runSS(st, true); }
+BENCHMARK(BM_SS_World)->Unit(benchmark::kMillisecond)->UseRealTime();
+void BM_SS_Disparity(benchmark::State& st) { runSS(st, false); }
+BENCHMARK(BM_SS_Disparity)->Unit(benchmark::kMillisecond)->UseRealTime();
 }  // namespace
 
 BENCHMARK_MAIN();

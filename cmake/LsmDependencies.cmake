@@ -22,3 +22,9 @@ set(LSM_TCLAP_INCLUDE_DIR /usr/include/mrpt/tclap/include)
 add_library(lsm_tclap INTERFACE)
 target_include_directories(lsm_tclap SYSTEM INTERFACE ${LSM_TCLAP_INCLUDE_DIR})
 add_library(lsm::tclap ALIAS lsm_tclap)
+
+# Boykov-Kolmogorov max-flow (libmaxflow-dev; no CMake config shipped): imported target lsm::maxflow.
+find_path(LSM_MAXFLOW_INCLUDE_DIR maxflow/graph.h PATHS /usr/include/maxflow-3.0 REQUIRED)
+find_library(LSM_MAXFLOW_LIBRARY maxflow REQUIRED)
+add_library(lsm::maxflow UNKNOWN IMPORTED)
+set_target_properties(lsm::maxflow PROPERTIES IMPORTED_LOCATION ${LSM_MAXFLOW_LIBRARY} INTERFACE_INCLUDE_DIRECTORIES ${LSM_MAXFLOW_INCLUDE_DIR})

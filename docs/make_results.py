@@ -48,7 +48,47 @@ for m in methods:
         drops = ", ".join(f"{d['height_m']:.2f} m: {'yes' if d['detected'] else 'no'} ({d['lip_points_within_0_15m']}/{d['lip_points']})" for d in r.get("dropoffs", [])) or "none"
         lat = r.get("latency", {}).get("median_frames")
         print(f"| {s} | {r['frames_processed']} | {r['frames_per_second_median']:.1f} | {fmt(ate) if ate is None else f'{ate:.3f}'} | {fmt(ramp)} | {drops} | {fmt(lat)} |")
+    print("\nPer drop-off instance (2008 §VII): latency = frames from the lip's first sight to its first")
+    print("BELOW_GROUND / DROP_OFF_EDGE cell within 0.15 m; detection distance = robot to lip at that frame.\n")
+    print("| scene | drop-off | height [m] | latency [frames] | detection distance [m] |")
+    print("|---|---|---|---|---|")
+    for s in SCENES:
+        r = json.load(open(f"{out}/maps/{m}/{s}/report.json"))
+        for d in r.get("dropoffs", []):
+            dist = d.get("detection_distance_m")
+            print(f"| {s} | {d['id']} | {d['height_m']:.2f} | {d.get('latency_frames', '-')} | {'-' if dist is None else f'{dist:.1f}'} |")
+    if "md" in m:
+        print("\nMotion cue per drop-off (the motion grid's instances against the true lips: detected = a motion")
+        print("cell within 0.15 m; localization = median distance to the lip of the motion cells within 0.5 m;")
+        print("false = motion instances farther than 0.5 m from every lip):\n")
+        print("| scene | true drop-offs | detected | localization [m] | false drop-offs |")
+        print("|---|---|---|---|---|")
+        for s in SCENES:
+            r = json.load(open(f"{out}/maps/{m}/{s}/report.json"))
+            md = r.get("md_dropoffs")
+            if not md:
+                continue
+            loc = ", ".join(fmt(d["localization_error_m"]) for d in md["per_dropoff"] if d["detected"]) or "-"
+            print(f"| {s} | {md['true_dropoffs']} | {md['detected']} | {loc} | {md['false_dropoffs']} |")
     print()
+
+print("## Speed per stage (median ms per frame, from each report.json)\n")
+stages = ["rectify", "disparity", "ss_segmentation", "ss_initial_disparity", "ss_plane_fit", "ss_clustering_support", "ss_cost", "ss_graph_cut",
+          "points", "voxel_insert", "evidence_insert", "motion", "safety", "frame_total"]
+print("| method | " + " | ".join(stages) + " | fps |")
+print("|---|" + "---|" * (len(stages) + 1))
+for m in methods:
+    vals = {k: [] for k in stages}
+    fps = []
+    for s in SCENES:
+        r = json.load(open(f"{out}/maps/{m}/{s}/report.json"))
+        fps.append(r["frames_per_second_median"])
+        for k in stages:
+            if k in r["timing"]:
+                vals[k].append(r["timing"][k]["median_ms"])
+    med = lambda v: sorted(v)[len(v) // 2] if v else None
+    print(f"| {m} | " + " | ".join(fmt(med(vals[k])) for k in stages) + f" | {fmt(med(fps))} |")
+print()
 
 print("""## Reading the numbers (CS, December 2026)
 

@@ -1,14 +1,15 @@
 #!/usr/bin/env bash
 # Reproduces docs/RESULTS.md: simulates every shipped scene (cached under $OUT/sim), builds its
 # map with each method, evaluates against the ground truth with lsm-eval, writes the tables.
-#   scripts/results.sh [OUT_DIR]        (default: results/; methods: cs)
+#   scripts/results.sh [OUT_DIR]        (default: results/; methods: LSM_METHODS, default "cs ss cs+md ss+md")
+# cs and cs+md use config/build-cs.ini, ss and ss+md config/build-ss.ini, md build-cs.ini (--method).
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 OUT="${1:-$ROOT/results}"
 BIN="${LSM_BUILD_DIR:-$ROOT/build}/bin"
 SCENES=(ramp auditorium fence plants sidewalk stairs office)
-METHODS=(${LSM_METHODS:-cs})
-"$ROOT/scripts/build.sh" >/dev/null
+METHODS=(${LSM_METHODS:-cs ss cs+md ss+md})
+[ -n "${LSM_NO_BUILD:-}" ] || "$ROOT/scripts/build.sh" >/dev/null
 mkdir -p "$OUT/sim" "$OUT/maps"
 for s in "${SCENES[@]}"; do
   if [ ! -f "$OUT/sim/$s/$s.rawlog" ]; then
@@ -21,7 +22,8 @@ for m in "${METHODS[@]}"; do
   args=()
   for s in "${SCENES[@]}"; do
     echo "results: building $s with $m"
-    "$BIN/lsm-build" --rawlog "$OUT/sim/$s/$s.rawlog" --config "$ROOT/config/build-$m.ini" --out "$OUT/maps/$m/$s" \
+    case "$m" in ss|ss+md) cfg="$ROOT/config/build-ss.ini" ;; *) cfg="$ROOT/config/build-cs.ini" ;; esac
+    "$BIN/lsm-build" --rawlog "$OUT/sim/$s/$s.rawlog" --config "$cfg" --method "$m" --out "$OUT/maps/$m/$s" \
       --gt "$OUT/sim/$s/gt" --quiet > "$OUT/maps/$m/$s.log" 2>&1 || { echo "results: lsm-build failed on $s, see $OUT/maps/$m/$s.log"; exit 1; }
     args+=(--gt "$OUT/sim/$s/gt" --map "$OUT/maps/$m/$s" --name "$s")
   done

@@ -10,6 +10,7 @@ PACKAGES=(
   libeigen3-dev liboctomap-dev libmaxflow-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   nlohmann-json3-dev
+  xvfb xauth x11-apps netpbm
 )
 
 missing=()

@@ -9,7 +9,11 @@ lsm_add_library(eval
     src/CellReport_text.cpp
     src/CellReport_json.cpp
     src/CellsCommand.cpp
+    src/DisparityEvaluation.cpp
+    src/DisparityEvaluation_io.cpp
+    src/DisparityCommand.cpp
+    src/DisparityCommand_report.cpp
     src/EvalApp.cpp
-  PUBLIC_DEPS lsm::core
-  PRIVATE_DEPS nlohmann_json::nlohmann_json lsm::tclap)
+  PUBLIC_DEPS lsm::core opencv_core
+  PRIVATE_DEPS nlohmann_json::nlohmann_json lsm::tclap lsm::stereo opencv_imgcodecs)
 target_compile_definitions(lsm_eval PRIVATE LSM_VERSION="${PROJECT_VERSION}")

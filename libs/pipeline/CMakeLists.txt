@@ -10,4 +10,4 @@ lsm_add_library(pipeline
     src/BuildReport.cpp
     src/register.cpp
   PUBLIC_DEPS lsm::core lsm::maps lsm::safety lsm::stereo lsm::pose mrpt::obs
-  PRIVATE_DEPS Threads::Threads lsm::eval lsm::sim mrpt::opengl nlohmann_json::nlohmann_json opencv_imgcodecs opencv_imgproc)
+  PRIVATE_DEPS Threads::Threads lsm::eval lsm::sim lsm::motion mrpt::opengl nlohmann_json::nlohmann_json opencv_imgcodecs opencv_imgproc)

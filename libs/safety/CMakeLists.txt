@@ -5,6 +5,8 @@ lsm_add_library(safety
     src/Segmentation.cpp
     src/Regions.cpp
     src/Labelling.cpp
+    src/ProjectionRules.cpp
+    src/MotionFusion.cpp
     src/register.cpp
-  PUBLIC_DEPS lsm::core lsm::maps
-  PRIVATE_DEPS Eigen3::Eigen)
+  PUBLIC_DEPS lsm::core lsm::maps Eigen3::Eigen
+  PRIVATE_DEPS nlohmann_json::nlohmann_json)

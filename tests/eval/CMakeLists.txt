@@ -4,7 +4,8 @@ lsm_add_test(test_eval
     test_CellEvaluation.cpp
     test_CellReport.cpp
     test_lsm_eval_app.cpp
-  DEPS lsm::all nlohmann_json::nlohmann_json)
+    test_DisparityEvaluation.cpp
+  DEPS lsm::all nlohmann_json::nlohmann_json opencv_imgcodecs)
 target_include_directories(test_eval PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # End-to-end tests run the built binary; its path comes from a compile definition.
 target_compile_definitions(test_eval PRIVATE LSM_EVAL_BIN="$<TARGET_FILE:lsm-eval>")

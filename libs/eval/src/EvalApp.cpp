@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "CellsCommand.h"
+#include "DisparityCommand.h"
 
 namespace lsm::eval
 {
@@ -23,6 +24,8 @@ const std::vector<SubcommandEntry>& subcommands()
 	static const std::vector<SubcommandEntry> table = {
 		{"cells", "safety map(s) vs ground-truth map(s), per cell: the 2008 paper's Table II, confusion matrices, JSON",
 		 [] { return std::make_unique<CellsCommand>(); }},
+		{"disparity", "disparity images vs Middlebury / KITTI ground truth (bad pixels, D1), from files or a matcher run here",
+		 [] { return std::make_unique<DisparityCommand>(); }},
 	};
 	return table;
 }

@@ -10,7 +10,10 @@
 #include "lsm/core/FileUtils.h"
 #include "lsm/eval/CellEvaluation.h"
 #include "lsm/eval/CellReport.h"
+#include "lsm/maps/CEvidenceVoxelMap.h"
 #include "lsm/maps/CLogOddsVoxelMap.h"
+#include "lsm/maps/CMotionDropOffGrid.h"
+#include "lsm/safety/MotionFusion.h"
 #include "lsm/maps/CSafetyGridMap.h"
 #include "lsm/pipeline/MapBuilder.h"
 #include "lsm/pipeline/RawlogSource.h"
@@ -35,7 +38,8 @@ double median(std::vector<double> v)
 
 /** Drop-offs (gt/dropoffs.json): share of lip points with a BELOW_GROUND or DROP_OFF_EDGE cell
  * within `radius_m` in the map, per instance. */
-nlohmann::json dropOffCoverage(const SafetyMapData& m, const std::string& gt_dir, double radius_m)
+nlohmann::json dropOffCoverage(const SafetyMapData& m, const SafetyMapData& gt, const TimedPoses& poses, int first_frame, const std::string& gt_dir,
+							   double radius_m)
 {
 	const std::string path = (fs::path(gt_dir) / "dropoffs.json").string();
 	nlohmann::json out = nlohmann::json::array();
@@ -44,20 +48,44 @@ nlohmann::json dropOffCoverage(const SafetyMapData& m, const std::string& gt_dir
 	for (const auto& d : sim::readDropOffs(path))
 	{
 		int hit = 0;
+		int detected_frame = -1, visible_frame = -1;  // first hazard label near the lip; first sight of the lip
 		for (const auto& p : d.polyline)
 		{
 			bool found = false;
-			for (int dy = -r; dy <= r && !found; ++dy)
-				for (int dx = -r; dx <= r && !found; ++dx)
+			for (int dy = -r; dy <= r; ++dy)
+				for (int dx = -r; dx <= r; ++dx)
 				{
 					if (std::hypot(dx, dy) * m.geom.resolution_m > radius_m) continue;
-					const Label l = m.labelAtPoint(p.x() + dx * m.geom.resolution_m, p.y() + dy * m.geom.resolution_m);
-					found = l == Label::BelowGround || l == Label::DropOffEdge;
+					const double x = p.x() + dx * m.geom.resolution_m, y = p.y() + dy * m.geom.resolution_m;
+					if (const auto g = gt.geom.cellOf(x, y); g && !gt.first_frame.empty())
+					{
+						const int ff = gt.first_frame[gt.geom.linear(g->ix, g->iy)];
+						if (ff >= 0 && (visible_frame < 0 || ff < visible_frame)) visible_frame = ff;
+					}
+					const auto c = m.geom.cellOf(x, y);
+					if (!c) continue;
+					const size_t i = m.geom.linear(c->ix, c->iy);
+					const Label l = static_cast<Label>(m.labels[i]);
+					if (l != Label::BelowGround && l != Label::DropOffEdge) continue;
+					found = true;
+					const int f = m.first_frame.empty() ? -1 : m.first_frame[i];
+					if (f >= 0 && (detected_frame < 0 || f < detected_frame)) detected_frame = f;
 				}
 			hit += found;
 		}
-		out.push_back({{"id", d.id}, {"height_m", d.height_m}, {"lip_points", d.polyline.size()}, {"lip_points_within_0_15m", hit},
-					   {"detected", hit > 0}});
+		nlohmann::json j = {{"id", d.id}, {"height_m", d.height_m}, {"lip_points", d.polyline.size()}, {"lip_points_within_0_15m", hit},
+							{"detected", hit > 0}, {"first_visible_frame", visible_frame}, {"first_detected_frame", detected_frame}};
+		// Latency (frames from first sight of the lip to its first hazard label) and detection
+		// distance (robot to the nearest lip point at that frame), as in the 2008 paper's §VII.
+		const int k = detected_frame - first_frame;
+		if (detected_frame >= 0 && visible_frame >= 0 && k >= 0 && k < static_cast<int>(poses.size()))
+		{
+			double dist = 1e9;
+			for (const auto& p : d.polyline) dist = std::min(dist, std::hypot(p.x() - poses[k].pose.x(), p.y() - poses[k].pose.y()));
+			j["latency_frames"] = std::max(0, detected_frame - visible_frame);
+			j["detection_distance_m"] = dist;
+		}
+		out.push_back(j);
 	}
 	return out;
 }
@@ -81,6 +109,50 @@ nlohmann::json rampSlopes(const SafetyMapData& m, const SafetyMapData& gt)
 
 /** Latency: frames from a cell's first sight to its first correct unsafe label, over the cells
  * that end up correctly unsafe. */
+/** The motion grid's potential drop-offs against gt/dropoffs.json (2008 §VII, MD per drop-off): a
+ * true drop-off is detected when a motion instance has a cell within 0.15 m of its lip; its
+ * localization error is the median distance to the lip of the motion cells within 0.5 m of it;
+ * a motion instance farther than 0.5 m from every lip is a false drop-off. */
+nlohmann::json motionDropOffScore(const CMotionDropOffGrid& motion, const std::string& gt_dir)
+{
+	const auto inst = safety::motionDropOffInstances(motion);
+	const std::string path = (fs::path(gt_dir) / "dropoffs.json").string();
+	const auto truth = fs::exists(path) ? sim::readDropOffs(path) : std::vector<sim::DropOffInstance>{};
+	auto lipDistance = [](const sim::DropOffInstance& d, const Eigen::Vector2d& p) {
+		double best = 1e9;
+		for (size_t i = 0; i < d.polyline.size(); ++i)
+		{
+			// distance to the lip's polyline segments (a single point: to that point)
+			const Eigen::Vector2d a = d.polyline[i], b = d.polyline[std::min(i + 1, d.polyline.size() - 1)];
+			const Eigen::Vector2d ab = b - a;
+			const double t = ab.squaredNorm() > 0 ? std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+			best = std::min(best, (a + t * ab - p).norm());
+		}
+		return best;
+	};
+	nlohmann::json per = nlohmann::json::array();
+	std::vector<bool> near_truth(inst.size(), false);
+	int detected = 0;
+	for (const auto& d : truth)
+	{
+		double nearest = 1e9;
+		std::vector<double> err;
+		for (size_t k = 0; k < inst.size(); ++k)
+			for (const auto& c : inst[k].cell_centres)
+			{
+				const double e = lipDistance(d, c);
+				nearest = std::min(nearest, e);
+				if (e <= 0.5) err.push_back(e), near_truth[k] = true;
+			}
+		const bool hit = nearest <= 0.15;
+		detected += hit;
+		per.push_back({{"id", d.id}, {"height_m", d.height_m}, {"detected", hit}, {"nearest_cell_m", orNull(nearest < 1e9 ? nearest : std::nan(""))},
+					   {"localization_error_m", orNull(median(err))}});
+	}
+	const int false_dropoffs = static_cast<int>(std::count(near_truth.begin(), near_truth.end(), false));
+	return {{"instances", inst.size()}, {"true_dropoffs", truth.size()}, {"detected", detected}, {"false_dropoffs", false_dropoffs}, {"per_dropoff", per}};
+}
+
 nlohmann::json latency(const CSafetyGridMap& map, const SafetyMapData& gt)
 {
 	std::vector<double> lat;
@@ -124,7 +196,9 @@ BuildReport::BuildReport(const MapBuilder& mb, const BuildOptions& opt, const Ra
 				  {"scans_corridor", ps.scans_corridor},
 				  {"scans_open", ps.scans_open},
 				  {"warnings", mb.poseEstimator().warnings()}};
-	j_["voxel_map"] = {{"occupied_voxels", mb.voxelMap().countOccupied()}, {"memory_bytes", mb.voxelMap().memoryBytes()}};
+	if (const auto* v = mb.voxelMap()) j_["voxel_map"] = {{"occupied_voxels", v->countOccupied()}, {"memory_bytes", v->memoryBytes()}};
+	if (const auto* e = mb.evidenceMap()) j_["evidence_map"] = {{"occupied_horizontal", e->countOccupied(EvidenceGrid::Horizontal)}, {"occupied_vertical", e->countOccupied(EvidenceGrid::Vertical)}, {"memory_bytes", e->memoryBytes()}};
+	if (const auto* g = mb.motionGrid()) j_["motion_grid"] = {{"frames", g->frames()}, {"occluding_edges", mb.occludingEdges()}};
 	addTiming(mb);
 	if (!opt.gt_dir.empty()) addGroundTruth(mb, opt);
 }
@@ -162,7 +236,8 @@ void BuildReport::addGroundTruth(const MapBuilder& mb, const BuildOptions& opt)
 	j_["metrics"] = nlohmann::json::parse(rep.jsonText())["runs"][0];
 	table_ = rep.tableText();
 	j_["ramps"] = rampSlopes(m, gt);
-	j_["dropoffs"] = dropOffCoverage(m, opt.gt_dir, 0.15);
+	j_["dropoffs"] = dropOffCoverage(m, gt, mb.framePoses(), mb.parameters().first_frame, opt.gt_dir, 0.15);
+	if (const auto* motion = mb.motionGrid()) j_["md_dropoffs"] = motionDropOffScore(*motion, opt.gt_dir);
 	j_["latency"] = latency(mb.safetyMap(), gt);
 	const std::string tum = (fs::path(opt.gt_dir) / "trajectory.tum").string();
 	if (fs::exists(tum))

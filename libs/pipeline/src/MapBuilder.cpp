@@ -9,7 +9,9 @@
 
 #include "MapBuilderImpl.h"
 #include "lsm/core/Params.h"
+#include "lsm/maps/CEvidenceVoxelMap.h"
 #include "lsm/maps/CLogOddsVoxelMap.h"
+#include "lsm/maps/CMotionDropOffGrid.h"
 #include "lsm/maps/CSafetyGridMap.h"
 #include "lsm/pose/PoseEstimator.h"
 
@@ -32,15 +34,22 @@ std::optional<std::string> wrappedConfigError(const std::exception& e)
 
 void MapBuilder::Parameters::loadFromConfigFile(const mrpt::config::CConfigFileBase& cfg, const std::string& section)
 {
-	requireKnownKeys(cfg, section, {"method", "stereo_label", "first_frame", "last_frame", "safety_every_n", "pose_wait_s", "window_ahead_m"});
+	requireKnownKeys(cfg, section, {"method", "safety_rules", "stereo_label", "first_frame", "last_frame", "safety_every_n", "pose_wait_s", "window_ahead_m"});
 	LSM_LOAD_PARAM(method);
+	LSM_LOAD_PARAM(safety_rules);
 	LSM_LOAD_PARAM(stereo_label);
 	LSM_LOAD_PARAM(first_frame);
 	LSM_LOAD_PARAM(last_frame);
 	LSM_LOAD_PARAM(safety_every_n);
 	LSM_LOAD_PARAM(pose_wait_s);
 	LSM_LOAD_PARAM(window_ahead_m);
-	if (method != "cs") throwConfigError(section, "method", "unknown method '" + method + "' (available: cs)");
+	if (method != "cs" && method != "ss" && method != "md" && method != "cs+md" && method != "ss+md")
+		throwConfigError(section, "method", "unknown method '" + method + "' (available: cs, ss, md, cs+md, ss+md)");
+	if (safety_rules.empty()) safety_rules = method.rfind("ss", 0) == 0 ? "projection" : "analysis";
+	if (safety_rules != "analysis" && safety_rules != "projection")
+		throwConfigError(section, "safety_rules", "unknown rules '" + safety_rules + "' (available: analysis, projection)");
+	if (method.rfind("ss", 0) == 0 && safety_rules == "analysis")
+		throwConfigError(section, "safety_rules", "the 2009 analysis needs the log-odds voxel map of method cs; ss uses projection");
 	requireInRange(section, "first_frame", first_frame, 0, 1e9);
 	requireInRange(section, "last_frame", last_frame, -1, 1e9);
 	requireInRange(section, "safety_every_n", safety_every_n, 1, 1000);
@@ -50,7 +59,8 @@ void MapBuilder::Parameters::loadFromConfigFile(const mrpt::config::CConfigFileB
 
 void MapBuilder::Parameters::saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const
 {
-	MRPT_SAVE_CONFIG_VAR_COMMENT(method, "stereo method: cs");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(method, "cs | ss | md | cs+md | ss+md");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(safety_rules, "analysis (2009, cs) | projection (2008 §VI)");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(stereo_label, "sensorLabel of the stereo camera (empty = any)");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(first_frame, "first stereo frame processed");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(last_frame, "stop before this stereo frame (-1 = end)");
@@ -68,11 +78,30 @@ MapBuilder::MapBuilder(const mrpt::config::CConfigFileBase& cfg) : impl_(std::ma
 	stereo::StereoRectifier::Parameters rp;
 	rp.loadFromConfigFile(cfg, "stereo_rectify");
 	impl_->rectifier = stereo::StereoRectifier(rp);
-	impl_->disparity = stereo::createDisparityAlgorithm(cfg, "stereo_cs");
+	uses_ss_ = p_.method.rfind("ss", 0) == 0;
+	uses_stereo_ = p_.method != "md";
+	uses_md_ = p_.method.find("md") != std::string::npos;
+	if (uses_stereo_)
+	{
+		impl_->disparity = stereo::createDisparityAlgorithm(cfg, uses_ss_ ? "stereo_ss" : "stereo_cs");
+		impl_->ss = dynamic_cast<const stereo::SegmentationStereo*>(impl_->disparity.get());
+		if (uses_ss_ && !impl_->ss) throwConfigError("stereo_ss", "method", "method " + p_.method + " needs [stereo_ss] method = ss");
+	}
+	if (uses_md_)
+	{
+		motion::MotionDropOffDetector::Parameters mp;
+		mp.loadFromConfigFile(cfg, "motion");
+		impl_->md = std::make_unique<motion::MotionDropOffDetector>(mp);
+	}
 	stereo::DisparityToPoints::Parameters dp;
 	dp.loadFromConfigFile(cfg, "stereo_points");
 	impl_->to_points = std::make_unique<stereo::DisparityToPoints>(dp);
-	impl_->analyzer.params.loadFromConfigFile(cfg, "safety");
+	if (!uses_stereo_)
+		;  // md alone: the motion grid is the map
+	else if (p_.safety_rules == "projection")
+		impl_->projection.params.loadFromConfigFile(cfg, "safety_ss");
+	else
+		impl_->analyzer.params.loadFromConfigFile(cfg, "safety");
 	try
 	{
 		mrpt::maps::TSetOfMetricMapInitializers init;
@@ -86,12 +115,28 @@ MapBuilder::MapBuilder(const mrpt::config::CConfigFileBase& cfg) : impl_(std::ma
 		throw;
 	}
 	voxels_ = impl_->maps.mapByClass<CLogOddsVoxelMap>();
+	evidence_ = impl_->maps.mapByClass<CEvidenceVoxelMap>();
+	motion_ = impl_->maps.mapByClass<CMotionDropOffGrid>();
 	safety_ = impl_->maps.mapByClass<CSafetyGridMap>();
-	if (!voxels_) throwConfigError("MetricMaps", "logOddsVoxelMap_count", "the map block must hold one lsm::CLogOddsVoxelMap");
+	if (uses_md_ && !motion_)
+		throwConfigError("MetricMaps", "motionDropOffGrid_count", "method " + p_.method + ": the map block must hold one lsm::CMotionDropOffGrid");
+	if (!uses_md_) motion_.reset();
+	if (!uses_stereo_) voxels_.reset(), evidence_.reset();
+	if (uses_stereo_ && !uses_ss_ && !voxels_) throwConfigError("MetricMaps", "logOddsVoxelMap_count", "method cs: the map block must hold one lsm::CLogOddsVoxelMap");
+	if (uses_stereo_ && uses_ss_ && !evidence_) throwConfigError("MetricMaps", "evidenceVoxelMap_count", "method ss: the map block must hold one lsm::CEvidenceVoxelMap");
+	if (uses_ss_) voxels_.reset();	// not fed by ss: it would only be written out empty
+	if (!uses_ss_) evidence_.reset();
 	if (!safety_) throwConfigError("MetricMaps", "safetyGridMap_count", "the map block must hold one lsm::CSafetyGridMap");
 }
 
 MapBuilder::~MapBuilder() = default;
+
+const mrpt::maps::CMetricMap& MapBuilder::model3D() const
+{
+	if (evidence_) return *evidence_;
+	if (voxels_) return *voxels_;
+	return *motion_;
+}
 
 void MapBuilder::process(const mrpt::obs::CObservation::Ptr& obs)
 {

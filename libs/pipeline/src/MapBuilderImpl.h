@@ -6,9 +6,12 @@
 #include <string>
 
 #include "lsm/pipeline/MapBuilder.h"
+#include "lsm/motion/MotionDropOffDetector.h"
+#include "lsm/safety/ProjectionRules.h"
 #include "lsm/safety/SafetyAnalyzer.h"
 #include "lsm/stereo/DisparityAlgorithm.h"
 #include "lsm/stereo/DisparityToPoints.h"
+#include "lsm/stereo/SegmentationStereo.h"
 #include "lsm/stereo/StereoRectifier.h"
 
 namespace lsm::pipeline
@@ -18,8 +21,12 @@ struct MapBuilder::Impl
 	mrpt::maps::CMultiMetricMap maps;  //!< holds the voxel map and the safety grid ([MetricMaps])
 	stereo::StereoRectifier rectifier;
 	std::unique_ptr<stereo::DisparityAlgorithm> disparity;
+	const stereo::SegmentationStereo* ss = nullptr;	 //!< `disparity` when the method is ss (for the plane kinds)
 	std::unique_ptr<stereo::DisparityToPoints> to_points;
-	safety::SafetyAnalyzer analyzer;
+	safety::SafetyAnalyzer analyzer;  //!< cs: the 2009 analysis
+	safety::ProjectionRules projection;	 //!< ss: the 2008 §VI rules
+	std::unique_ptr<motion::MotionDropOffDetector> md;	//!< md, cs+md, ss+md
+	std::vector<uint8_t> kinds;	 //!< ss: plane kind per 3D point (scratch)
 };
 
 }  // namespace lsm::pipeline

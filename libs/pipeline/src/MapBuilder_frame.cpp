@@ -9,7 +9,10 @@
 
 #include "MapBuilderImpl.h"
 #include "lsm/core/FileUtils.h"
+#include "lsm/maps/CEvidenceVoxelMap.h"
 #include "lsm/maps/CLogOddsVoxelMap.h"
+#include "lsm/maps/CMotionDropOffGrid.h"
+#include "lsm/safety/MotionFusion.h"
 #include "lsm/maps/CSafetyGridMap.h"
 #include "lsm/pipeline/MapBuilder.h"
 
@@ -32,23 +35,21 @@ void MapBuilder::processFrame(const Pending& f, const mrpt::poses::CPose3D& T)
 	{
 		throw FrameError("stereo frame " + std::to_string(f.frame) + ": " + e.what());
 	}
-	cv::Mat disparity;
+	if (uses_md_)
 	{
-		StageTimer::Scope s(timer_, "disparity");
-		impl_->disparity->compute(pair.left, pair.right, disparity);
+		StageTimer::Scope s(timer_, "motion");
+		const auto r = impl_->md->processFrame(pair.left, pair.rig, T);
+		const auto edges = r.occludingGroundSegments();
+		occluding_edges_ += static_cast<long>(edges.size());
+		motion_->insertEdges(edges);  // every frame, also without edges (the grid counts frames)
+		timer_.add("md_edges", r.timings.edges_ms);
+		timer_.add("md_filter", r.timings.filter_ms);
+		timer_.add("md_features", r.timings.features_ms);
+		timer_.add("md_edge_match", r.timings.edge_match_ms);
+		timer_.add("md_feature_match", r.timings.feature_match_ms);
 	}
-	sum_valid_ += static_cast<double>(cv::countNonZero(disparity >= 0)) / std::max<size_t>(1, disparity.total());
 	stereo::StereoPoints pts;
-	{
-		StageTimer::Scope s(timer_, "points");
-		impl_->to_points->computeInMap(disparity, pair.rig, T, pts);
-	}
-	{
-		StageTimer::Scope s(timer_, "voxel_insert");
-		voxels_->recentre(T.x() + std::cos(T.yaw()) * p_.window_ahead_m, T.y() + std::sin(T.yaw()) * p_.window_ahead_m);
-		voxels_->insertPointCloud(pts.points, mrpt::math::TPoint3D(pts.origin.x, pts.origin.y, pts.origin.z));
-	}
-	sum_points_ += static_cast<double>(pts.size());
+	if (uses_stereo_) stereoFrame(pair, T, pts);
 	frame_poses_.push_back({f.t, T});
 	last_pose_ = T;
 	last_frame_ = f.frame;
@@ -59,13 +60,79 @@ void MapBuilder::processFrame(const Pending& f, const mrpt::poses::CPose3D& T)
 	if (on_frame_) on_frame_(f.frame, f.t, T);
 }
 
+void MapBuilder::stereoFrame(const stereo::RectifiedStereoPair& pair, const mrpt::poses::CPose3D& T, stereo::StereoPoints& pts)
+{
+	cv::Mat disparity;
+	{
+		StageTimer::Scope s(timer_, "disparity");
+		impl_->disparity->setRig(pair.rig);	 // ss: world planes in the robot frame
+		impl_->disparity->compute(pair.left, pair.right, disparity);
+	}
+	sum_valid_ += static_cast<double>(cv::countNonZero(disparity >= 0)) / std::max<size_t>(1, disparity.total());
+	{
+		StageTimer::Scope s(timer_, "points");
+		impl_->to_points->computeInMap(disparity, pair.rig, T, pts);
+	}
+	if (impl_->ss) recordSsTimes();
+	const double cx = T.x() + std::cos(T.yaw()) * p_.window_ahead_m, cy = T.y() + std::sin(T.yaw()) * p_.window_ahead_m;
+	if (uses_ss_)
+	{
+		StageTimer::Scope s(timer_, "evidence_insert");
+		// Plane kind of each point's pixel (SS output): 1 horizontal, 2 vertical (CEvidenceVoxelMap codes).
+		const cv::Mat& kind = impl_->ss->planeKindMask();
+		auto& kinds = impl_->kinds;
+		kinds.resize(pts.pixels.size());
+		for (size_t i = 0; i < pts.pixels.size(); ++i) kinds[i] = kind.empty() ? 0 : kind.ptr<uint8_t>()[pts.pixels[i]];
+		evidence_->recentre(cx, cy);
+		evidence_->insertFrame(pts.points, kinds);
+	}
+	else
+	{
+		StageTimer::Scope s(timer_, "voxel_insert");
+		voxels_->recentre(cx, cy);
+		voxels_->insertPointCloud(pts.points, mrpt::math::TPoint3D(pts.origin.x, pts.origin.y, pts.origin.z));
+	}
+	sum_points_ += static_cast<double>(pts.size());
+}
+
+void MapBuilder::recordSsTimes()
+{
+	const auto& t = impl_->ss->lastTimes();
+	timer_.add("ss_segmentation", t.segmentation_ms);
+	timer_.add("ss_initial_disparity", t.initial_disparity_ms);
+	timer_.add("ss_segments", t.segments_ms);
+	timer_.add("ss_plane_fit", t.plane_fit_ms);
+	timer_.add("ss_clustering_support", t.clustering_support_ms);
+	timer_.add("ss_cost", t.cost_ms);
+	timer_.add("ss_graph_cut", t.graph_cut_ms);
+	timer_.add("ss_output", t.output_ms);
+}
+
 void MapBuilder::runSafety(const mrpt::poses::CPose3D& T, int frame)
 {
 	StageTimer::Scope s(timer_, "safety");
-	const auto cols = safety::SafetyAnalyzer::extractColumns(*voxels_);
-	auto analysis = impl_->analyzer.analyze(cols, T.x(), T.y(), T.z());
-	local_ = std::move(analysis.map);
-	safety_->update(local_, frame);
+	if (!uses_stereo_)
+		local_ = motion_->asLabelMap();	 // md alone: DROP_OFF_EDGE where the motion grid says so
+	else if (uses_ss_)
+		local_ = impl_->projection.project(*evidence_, T.z());	// §VI rules, ground = the robot's level
+	else if (p_.safety_rules == "projection")
+		local_ = impl_->projection.project(*voxels_, T.z());
+	else
+	{
+		const auto cols = safety::SafetyAnalyzer::extractColumns(*voxels_);
+		auto analysis = impl_->analyzer.analyze(cols, T.x(), T.y(), T.z());
+		local_ = std::move(analysis.map);
+	}
+	if (uses_md_ && uses_stereo_)
+	{
+		// §VI-2: GROUND under the motion grid's drop-offs becomes DROP_OFF_EDGE, in the window and
+		// (again after the update, which overwrites labels) in the run's map.
+		safety::fuseMotionDropOffs(local_, *motion_);
+		safety_->update(local_, frame);
+		safety::fuseMotionDropOffs(*safety_, *motion_, frame);
+	}
+	else
+		safety_->update(local_, frame);
 	since_safety_ = 0;
 }
 

@@ -1,5 +1,6 @@
 // MapBuilder: the output files of DESIGN §2 (report.json is composed by BuildApp).
 #include <mrpt/io/CFileGZOutputStream.h>
+#include <mrpt/maps/CMetricMap.h>
 #include <mrpt/opengl/COpenGLScene.h>
 #include <mrpt/opengl/CSetOfLines.h>
 #include <mrpt/opengl/CSetOfObjects.h>
@@ -10,6 +11,8 @@
 #include "MapBuilderImpl.h"
 #include "lsm/core/FileUtils.h"
 #include "lsm/maps/CLogOddsVoxelMap.h"
+#include "lsm/maps/CMotionDropOffGrid.h"
+#include "lsm/safety/MotionFusion.h"
 #include "lsm/maps/CSafetyGridMap.h"
 #include "lsm/pipeline/MapBuilder.h"
 
@@ -19,12 +22,12 @@ namespace lsm::pipeline
 {
 namespace
 {
-void writeScene(const std::string& path, const CLogOddsVoxelMap& voxels, const CSafetyGridMap& safety, const TimedPoses& poses)
+void writeScene(const std::string& path, const mrpt::maps::CMetricMap& model, const CSafetyGridMap& safety, const TimedPoses& poses)
 {
 	mrpt::opengl::COpenGLScene scene;
 	auto maps = mrpt::opengl::CSetOfObjects::Create();
 	safety.getVisualizationInto(*maps);
-	voxels.getVisualizationInto(*maps);
+	model.getVisualizationInto(*maps);
 	scene.insert(maps);
 	auto path_lines = mrpt::opengl::CSetOfLines::Create();
 	path_lines->setColor(1, 0, 0);
@@ -51,7 +54,14 @@ void MapBuilder::writeOutputs(const std::string& dir) const
 		auto arch = mrpt::serialization::archiveFrom(out);
 		arch << *safety_;
 	});
-	writeScene((fs::path(dir) / "scene.3Dscene").string(), *voxels_, *safety_, frame_poses_);
+	writeScene((fs::path(dir) / "scene.3Dscene").string(), model3D(), *safety_, frame_poses_);
+	if (motion_)
+	{
+		// The motion cue's own outputs: motion_grid.png / motion_counts.png / motion_grid.yaml and
+		// the potential drop-offs as instances (dropoffs_md.json).
+		motion_->writeFiles(dir);
+		safety::writeMotionDropOffs((fs::path(dir) / "dropoffs_md.json").string(), safety::motionDropOffInstances(*motion_));
+	}
 	if (!local_.labels.empty())
 	{
 		const std::string ldir = (fs::path(dir) / "local").string();

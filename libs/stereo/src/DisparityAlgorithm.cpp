@@ -7,6 +7,7 @@
 
 #include "lsm/core/Params.h"
 #include "lsm/stereo/CorrelationStereo.h"
+#include "lsm/stereo/SegmentationStereo.h"
 
 namespace lsm::stereo
 {
@@ -30,6 +31,7 @@ struct Registry
 	{
 		creators["bm"] = [](const auto& cfg, const auto& s) { return createCorrelation(CorrelationStereo::Matcher::BM, cfg, s); };
 		creators["sgbm"] = [](const auto& cfg, const auto& s) { return createCorrelation(CorrelationStereo::Matcher::SGBM, cfg, s); };
+		creators["ss"] = [](const auto& cfg, const auto& s) { return createSegmentationStereo(cfg, s); };
 	}
 	static Registry& instance()
 	{

@@ -6,6 +6,7 @@
 #include "lsm/core/register.h"
 #include "lsm/eval/register.h"
 #include "lsm/maps/register.h"
+#include "lsm/motion/register.h"
 #include "lsm/safety/register.h"
 #include "lsm/sim/register.h"
 #include "lsm/stereo/register.h"
@@ -23,6 +24,7 @@ inline void registerAllClasses()
 	registerAllClasses_lsm_pipeline();
 	registerAllClasses_lsm_eval();
 	registerAllClasses_lsm_maps();
+	registerAllClasses_lsm_motion();
 	registerAllClasses_lsm_safety();
 }
 }  // namespace lsm

@@ -11,6 +11,11 @@
  *   `lsm-eval cells --gt GTDIR --map MAPDIR [--gt GTDIR2 --map MAPDIR2 ...] [--name NAME ...]
  *   [--json out.json]`; the i-th --gt pairs with the i-th --map; --name (once per run, else the
  *   map folder's name) heads the run's column.
+ * - `disparity`: disparity images vs Middlebury v2 / KITTI ground truth (DisparityEvaluation.h),
+ *   from estimate files or from a registered matcher run on every scene:
+ *   `lsm-eval disparity --middlebury DIR (--method NAME --config FILE | --estimate PATH) [--json F]`,
+ *   `lsm-eval disparity --kitti-gt OCC [--kitti-gt-noc NOC] --estimate PATH`,
+ *   `lsm-eval disparity --list-methods`.
  *
  * A subcommand is a private class (src/ISubcommand.h) listed in one table in EvalApp.cpp.
  * Not thread-safe; one instance per process.

@@ -4,17 +4,22 @@
  *  1. pose for the frame's timestamp (lsm::pose::PoseEstimator: ICP-SLAM on the laser, odometry,
  *     or a trajectory file);
  *  2. rectify if needed, disparity (a lsm::stereo::DisparityAlgorithm), 3D points in the map frame;
- *  3. insertion into the log-odds voxel map (CLogOddsVoxelMap, a local window that follows the robot);
+ *  3. insertion into the 3D model, a local window that follows the robot: the log-odds voxel map
+ *     (CLogOddsVoxelMap) for correlation stereo, the two evidence grids (CEvidenceVoxelMap, points
+ *     of horizontal and of vertical planes) for segmentation stereo;
  *  4. (motion cue: a later issue);
- *  5. the 2009 safety analysis of the window, merged into the run's CSafetyGridMap.
+ *  5. the safety labels of the window, merged into the run's CSafetyGridMap: the 2009 analysis
+ *     (segmentation, planes, reachability) on the voxel map for cs, the 2008 §VI projection rules
+ *     on the evidence grids for ss.
  * Stereo frames wait until the pose source has data at or after their timestamp, so poses are
  * interpolated, never guessed; meanwhile a background task decodes the frame's external images.
  * Per-stage timings are kept. Not thread-safe (one thread calls process()).
  *
  * Configuration (one .ini, e.g. config/build-cs.ini): [build], [pose] (+ its sections),
- * [stereo_rectify], [stereo_cs], [stereo_points], [MetricMaps] (a CMultiMetricMap block that
- * must hold one CLogOddsVoxelMap and one CSafetyGridMap), [safety]. Every section rejects
- * unknown keys, naming section and key.
+ * [stereo_rectify], [stereo_cs] (cs) or [stereo_ss] (ss, which reads its initial matcher's section
+ * too), [stereo_points], [MetricMaps] (a CMultiMetricMap block that must hold one CSafetyGridMap
+ * and one CLogOddsVoxelMap for cs, one CEvidenceVoxelMap for ss), [safety] (cs) or [safety_ss]
+ * (ss). Every section rejects unknown keys, naming section and key.
  */
 #include <mrpt/config/CLoadableOptions.h>
 #include <mrpt/math/TPoint3D.h>
@@ -40,11 +45,22 @@ class CObservationStereoImages;
 namespace lsm
 {
 class CLogOddsVoxelMap;
+class CEvidenceVoxelMap;
+class CMotionDropOffGrid;
 class CSafetyGridMap;
 }  // namespace lsm
+namespace mrpt::maps
+{
+class CMetricMap;
+}
 namespace lsm::pose
 {
 class PoseEstimator;
+}
+namespace lsm::stereo
+{
+struct RectifiedStereoPair;
+struct StereoPoints;
 }
 
 namespace lsm::pipeline
@@ -61,10 +77,17 @@ class MapBuilder
 	/** [build] section. */
 	struct Parameters : mrpt::config::CLoadableOptions
 	{
-		std::string method = "cs";	//!< stereo method: cs (correlation stereo); later ss, md, cs+md, ss+md
+		/** cs (correlation stereo + 2009 analysis) | ss (segmentation stereo + evidence grids + §VI
+		 * rules) | md (motion-cue drop-offs alone) | cs+md | ss+md (the stereo map with the motion
+		 * grid's drop-offs fused in, 2008 §VI-2). */
+		std::string method = "cs";
 		std::string stereo_label;  //!< sensorLabel of the stereo observations to use; empty = any
 		int first_frame = 0;  //!< stereo frames before this are skipped
 		int last_frame = -1;  //!< and from this on (-1 = to the end)
+		/** How the window's labels are made: "analysis" (the 2009 segmentation/planes/reachability,
+		 * [safety]; cs only) or "projection" (the 2008 §VI height-band rules, [safety_ss]); empty =
+		 * the method's own (cs: analysis, ss: projection). */
+		std::string safety_rules;
 		int safety_every_n = 1;	 //!< run the safety analysis every n-th frame (and at the end)
 		double pose_wait_s = 1.0;  //!< a frame waits this long for later pose data, then is dropped [s]
 		double window_ahead_m = 2.5;  //!< the local window's centre lies this far ahead of the robot [m]
@@ -91,7 +114,20 @@ class MapBuilder
 
 	/** @name Results @{ */
 	const CSafetyGridMap& safetyMap() const { return *safety_; }
-	const CLogOddsVoxelMap& voxelMap() const { return *voxels_; }
+	/** The log-odds voxel map (cs), nullptr when the method does not use one. */
+	const CLogOddsVoxelMap* voxelMap() const { return voxels_.get(); }
+	/** The SS evidence grids (ss), nullptr when the method does not use them. */
+	const CEvidenceVoxelMap* evidenceMap() const { return evidence_.get(); }
+	/** The method's 3D model: the voxel map (cs) or the evidence grids (ss). */
+	const mrpt::maps::CMetricMap& model3D() const;
+	/** The motion drop-off grid (md, cs+md, ss+md), nullptr otherwise. */
+	const CMotionDropOffGrid* motionGrid() const { return motion_.get(); }
+	/** True when the method uses segmentation stereo / stereo at all / the motion cue. */
+	bool usesSegmentationStereo() const { return uses_ss_; }
+	bool usesStereo() const { return uses_stereo_; }
+	bool usesMotion() const { return uses_md_; }
+	/** Occluding edges found by the motion cue over the run. */
+	long occludingEdges() const { return occluding_edges_; }
 	/** The last local window's labels (empty before the first analysis). */
 	const SafetyMapData& localMap() const { return local_; }
 	/** The pose used for every processed stereo frame. */
@@ -121,6 +157,8 @@ class MapBuilder
 	void flushPending(bool final);
 	void processFrame(const Pending& f, const mrpt::poses::CPose3D& T_map_robot);
 	void runSafety(const mrpt::poses::CPose3D& T_map_robot, int frame);
+	void stereoFrame(const stereo::RectifiedStereoPair& pair, const mrpt::poses::CPose3D& T_map_robot, stereo::StereoPoints& pts);
+	void recordSsTimes();  //!< the SS steps of the last disparity as stages "ss_<step>"
 	void writeOverlay(int frame, const cv::Mat& left_bgr, const std::vector<mrpt::math::TPoint3Df>& points_map, const std::vector<int32_t>& pixels) const;
 
 	struct Impl;
@@ -128,6 +166,10 @@ class MapBuilder
 	Parameters p_;
 	std::unique_ptr<pose::PoseEstimator> pose_;
 	std::shared_ptr<CLogOddsVoxelMap> voxels_;
+	std::shared_ptr<CEvidenceVoxelMap> evidence_;
+	std::shared_ptr<CMotionDropOffGrid> motion_;
+	bool uses_ss_ = false, uses_stereo_ = true, uses_md_ = false;
+	long occluding_edges_ = 0;
 	std::shared_ptr<CSafetyGridMap> safety_;
 	SafetyMapData local_;
 	std::deque<Pending> pending_;

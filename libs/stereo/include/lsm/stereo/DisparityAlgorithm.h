@@ -1,7 +1,7 @@
 #pragma once
 /** @file DisparityAlgorithm.h
- * One small interface for every disparity method of lsm (correlation stereo "bm" / "sgbm" now,
- * segmentation stereo "ss" later), after OpenCV's StereoMatcher, plus the factory that builds a
+ * One small interface for every disparity method of lsm (correlation stereo "bm" / "sgbm",
+ * segmentation stereo "ss"), after OpenCV's StereoMatcher, plus the factory that builds a
  * method from an .ini section.
  *
  * Output encoding (every implementation): CV_32FC1, same size as the left image, disparity in
@@ -22,6 +22,8 @@ class CConfigFileBase;
 
 namespace lsm::stereo
 {
+struct StereoRig;
+
 /** Value of a pixel without a disparity estimate in every lsm disparity map. */
 constexpr float kInvalidDisparity = -1.0f;
 
@@ -46,6 +48,10 @@ class DisparityAlgorithm
 
 	/** Largest disparity [px] the method can return (for range and memory planning). */
 	virtual double maxDisparityPx() const = 0;
+
+	/** Rectified geometry of the pairs to come (methods that need it, e.g. "ss" with world planes,
+	 * keep it; the default ignores it). */
+	virtual void setRig(const StereoRig& rig) {}
 };
 
 /** @name Factory: method name -> algorithm configured from an .ini section. @{ */
@@ -53,7 +59,7 @@ class DisparityAlgorithm
 /** Builds a method from `section` of `cfg` (the method validates its own keys). */
 using DisparityAlgorithmCreator = std::function<std::unique_ptr<DisparityAlgorithm>(const mrpt::config::CConfigFileBase&, const std::string&)>;
 
-/** Adds (or replaces) a method name. Built in: "bm", "sgbm" (CorrelationStereo). Thread-safe. */
+/** Adds (or replaces) a method name. Built in: "bm", "sgbm" (CorrelationStereo), "ss" (SegmentationStereo). Thread-safe. */
 void registerDisparityAlgorithm(const std::string& method, DisparityAlgorithmCreator creator);
 
 /** Registered method names, sorted. */

@@ -1,0 +1,46 @@
+// lsm-import: folders of rectified stereo pairs + calibration (KITTI, Middlebury, ROS/OpenCV YAML) -> MRPT rawlog.
+#include <mrpt/3rdparty/tclap/CmdLine.h>
+#include <mrpt/core/exceptions.h>
+
+#include <array>
+#include <iostream>
+#include <memory>
+
+#include "lsm/importer/ImportApp.h"
+
+int main(int argc, char** argv)
+{
+	try
+	{
+		TCLAP::CmdLine cmd("lsm-import: rectified stereo image pairs + calibration -> MRPT rawlog (CObservationStereoImages, images in <name>_Images/)", ' ', "0.1");
+		TCLAP::ValueArg<std::string> left("l", "left", "folder of left images (or one left image)", true, "", "PATH", cmd);
+		TCLAP::ValueArg<std::string> right("r", "right", "folder of right images, same file names (or one right image)", true, "", "PATH", cmd);
+		TCLAP::ValueArg<std::string> calib("k", "calib", "calibration: KITTI calib_cam_to_cam.txt / calib.txt, Middlebury calib.txt, or the left camera_info YAML", true, "", "FILE", cmd);
+		TCLAP::ValueArg<std::string> calibR("", "calib-right", "the right camera_info YAML (ROS/OpenCV format)", false, "", "FILE", cmd);
+		TCLAP::ValueArg<std::string> out("o", "out", "rawlog to write (.rawlog)", true, "", "FILE", cmd);
+		TCLAP::ValueArg<std::string> config("c", "config", "configuration with an [import] section", false, LSM_DEFAULT_IMPORT_INI, "FILE", cmd);
+		TCLAP::ValueArg<std::string> times("t", "times", "timestamps file, one time [s] per pair (KITTI times.txt)", false, "", "FILE", cmd);
+		TCLAP::ValueArg<std::string> poses("p", "poses", "pose file (TUM or KITTI poses) -> <out stem>.tum beside the rawlog", false, "", "FILE", cmd);
+		std::vector<std::pair<std::string, std::unique_ptr<TCLAP::ValueArg<std::string>>>> keys;  // [import] key, flag
+		for (const auto& [flag, key, help] : std::vector<std::array<std::string, 3>>{
+				 {"fps", "fps", "frame rate without --times [Hz]"}, {"label", "sensor_label", "sensorLabel of the observations"},
+				 {"format", "calib_format", "auto | kitti | middlebury | ros"}, {"kitti-cam", "kitti_left_cam", "KITTI left camera: 0 (grey) or 2 (colour)"},
+				 {"cam-x", "camera_x_m", "left camera x on the robot (forward) [m]"}, {"cam-y", "camera_y_m", "left camera y on the robot (left) [m]"},
+				 {"cam-z", "camera_z_m", "left camera height on the robot [m]"}, {"cam-pitch-deg", "camera_pitch_down_deg", "camera downward pitch [deg]"},
+				 {"cam-yaw-deg", "camera_yaw_deg", "camera yaw on the robot [deg]"}, {"cam-roll-deg", "camera_roll_deg", "camera roll [deg]"},
+				 {"start-time", "start_time", "UNIX time added to relative times [s]"}, {"poses-format", "poses_format", "auto | tum | kitti"}})
+			keys.emplace_back(key, std::make_unique<TCLAP::ValueArg<std::string>>("", flag, help + " ([import] " + key + ")", false, "", "VALUE", cmd));
+		TCLAP::SwitchArg quiet("q", "quiet", "no progress lines", cmd);
+		cmd.parse(argc, argv);
+		lsm::importer::ImportOptions opt{left.getValue(), right.getValue(), calib.getValue(), calibR.getValue(), out.getValue(), config.getValue(),
+										 times.getValue(), poses.getValue(), {}, quiet.getValue()};
+		for (const auto& [key, arg] : keys)
+			if (arg->isSet()) opt.overrides.emplace_back(key, arg->getValue());
+		return lsm::importer::runImportApp(opt, std::cout);
+	}
+	catch (const std::exception& e)
+	{
+		std::cerr << "lsm-import: error: " << mrpt::exception_to_str(e) << std::endl;
+		return 1;
+	}
+}

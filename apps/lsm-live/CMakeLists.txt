@@ -1,0 +1,2 @@
+find_package(mrpt-gui REQUIRED)
+lsm_add_app(lsm-live SOURCES main.cpp LiveView.cpp DEPS lsm::all lsm::live mrpt::gui opencv_imgproc)

@@ -1,0 +1,45 @@
+// lsm-live: sensors through MRPT hwdrivers ([SENSOR] sections as in rawlog-grabber) -> safety map in real time.
+#include <mrpt/3rdparty/tclap/CmdLine.h>
+#include <mrpt/core/exceptions.h>
+
+#include <iostream>
+#include <memory>
+
+#include "LiveView.h"
+#include "lsm/live/LiveApp.h"
+#include "lsm/live/register.h"
+#include "lsm/registerAllClasses.h"
+
+int main(int argc, char** argv)
+{
+	try
+	{
+		lsm::registerAllClasses();
+		lsm::registerAllClasses_lsm_live();
+		TCLAP::CmdLine cmd("lsm-live: live local safety map from stereo + laser + odometry through MRPT hardware drivers (Ctrl+C stops and saves)", ' ', "0.1");
+		TCLAP::ValueArg<std::string> config("c", "config", "live configuration: [SENSOR] sections + [live] (e.g. config/live-stereo-laser.ini)", true, "", "FILE", cmd);
+		TCLAP::ValueArg<std::string> out("o", "out", "output folder (DESIGN §2 files, written every [live] save_every_s and at the end)", true, "", "DIR", cmd);
+		TCLAP::ValueArg<std::string> record("", "record", "also record every received observation to this rawlog", false, "", "FILE", cmd);
+		TCLAP::ValueArg<double> duration("d", "duration", "stop after this many seconds (0 = until Ctrl+C or the sensors end)", false, 0, "S", cmd);
+		TCLAP::MultiArg<std::string> set("s", "set", "override a key: section.key=value (repeatable)", false, "S.K=V", cmd);
+		TCLAP::SwitchArg headless("", "headless", "no window", cmd);
+		cmd.parse(argc, argv);
+		lsm::live::LiveOptions opt{config.getValue(), out.getValue(), record.getValue(), duration.getValue(), {}};
+		for (const auto& s : set.getValue())
+		{
+			const auto dot = s.find('.'), eq = s.find('=');
+			if (dot == std::string::npos || eq == std::string::npos || eq < dot) throw std::invalid_argument("--set '" + s + "': expected section.key=value");
+			opt.overrides.push_back({s.substr(0, dot), s.substr(dot + 1, eq - dot - 1), s.substr(eq + 1)});
+		}
+		std::unique_ptr<lsm::live::LiveView> view;
+		if (!headless.getValue()) view = std::make_unique<lsm::live::LiveView>();
+		lsm::live::LiveRunner::FrameView cb;
+		if (view) cb = [&](const auto& mb, const auto& obs, const auto& pose) { view->update(mb, obs, pose); };
+		return lsm::live::runLiveApp(opt, std::cout, std::cerr, cb);
+	}
+	catch (const std::exception& e)
+	{
+		std::cerr << "lsm-live: error: " << mrpt::exception_to_str(e) << std::endl;
+		return 1;
+	}
+}

@@ -1,0 +1,6 @@
+#include "lsm/motion/register.h"
+
+namespace lsm
+{
+void registerAllClasses_lsm_motion() {}
+}  // namespace lsm

@@ -1,0 +1,240 @@
+// Algorithm 1 on rendered pairs (lsm-sim camera and renderer): a single frontal step down is an
+// occluding edge with the parallax the geometry predicts, a painted line on flat ground is not;
+// and the bad-input contract (issue 5, part 5).
+#include <gtest/gtest.h>
+#include <mrpt/config/CConfigFileMemory.h>
+
+#include <cmath>
+#include <limits>
+
+#include "ConfigErrorOf.h"
+#include "MotionTestScenes.h"
+#include "lsm/motion/GroundProjection.h"
+#include "lsm/motion/MotionDropOffDetector.h"
+
+namespace lsm::motion
+{
+namespace
+{
+using mrpt::poses::CPose3D;
+using Params = MotionDropOffDetector::Parameters;
+
+constexpr double kLipX = 3.0;  //!< step_down.yaml / painted_line.yaml: the edge at x = 3
+constexpr double kStepDepth = 0.2;	//!< step_down.yaml: lower ground at z = -0.2
+constexpr double kGap = 0.5 / 15 * 5;  //!< 5 frames at 15 Hz and 0.5 m/s: the paper's N = 5 gap [m]
+
+/** I2 at x = 0, I1 at x = kGap (the robot drives forward along +x); frame_gap 1 (two renders). */
+FrameResult runPair(const test::SceneCamera& cam, Params p = Params())
+{
+	p.frame_gap = 1;
+	MotionDropOffDetector det(p);
+	const CPose3D T2(0, 0, 0, 0, 0, 0), T1(kGap, 0, 0, 0, 0, 0);
+	const FrameResult first = det.processFrame(cam.render(T2, 1), cam.rig(), T2);
+	EXPECT_EQ(first.status, FrameStatus::NoPredecessor);
+	EXPECT_TRUE(first.edges.empty());
+	return det.processFrame(cam.render(T1, 2), cam.rig(), T1);
+}
+
+bool nearX(const EdgeObservation& e, double x, double tol)
+{
+	return std::abs(e.ground_map.point1.x - x) <= tol && std::abs(e.ground_map.point2.x - x) <= tol;
+}
+
+/** Expected ground residual "up" of a point of the lower plane z = -depth seen at pixel (u, v) of
+ * camera 1: where the ground homography puts it in camera 2 minus where it really is, along -v. */
+double lowerPlaneParallax(const stereo::StereoRig& rig, const CPose3D& T1, const CPose3D& T2, double u, double v, double depth)
+{
+	const GroundCamera c1(rig, T1), c2(rig, T2);
+	// Ray of (u, v) in the map frame, cut with z = -depth.
+	const CPose3D& P = c1.T_map_cam;
+	const auto R = P.getRotationMatrix();
+	const double rc[3] = {(u - rig.cx) / rig.fx, (v - rig.cy) / rig.fy, 1.0};
+	double d[3];
+	for (int i = 0; i < 3; ++i) d[i] = R(i, 0) * rc[0] + R(i, 1) * rc[1] + R(i, 2) * rc[2];
+	const double t = (-depth - P.z()) / d[2];
+	double lx, ly, lz;
+	c2.T_map_cam.inverseComposePoint(P.x() + t * d[0], P.y() + t * d[1], -depth, lx, ly, lz);
+	const double v_true = rig.fy * ly / lz + rig.cy;
+	const auto v_ground = applyHomography(groundHomography(c1, c2), cv::Point2d(u, v));
+	return v_true - v_ground->y;  // "up" = -v: ground prediction minus truth
+}
+}  // namespace
+
+TEST(MotionDropOffDetector, StepDownEdgeIsOccludingWithThePredictedParallax)
+{
+	const test::SceneCamera cam(test::dataFile("step_down.yaml"));
+	const FrameResult r = runPair(cam);
+	ASSERT_EQ(r.status, FrameStatus::Ok);
+	const EdgeObservation* lip = nullptr;
+	for (const auto& e : r.edges)
+		if (nearX(e, kLipX, 0.05) && std::abs(e.ground_map.point1.y - e.ground_map.point2.y) > 2.0) lip = &e;
+	ASSERT_NE(lip, nullptr) << "the lip (x = 3, across the image) was not matched";
+	EXPECT_TRUE(lip->measured);
+	EXPECT_TRUE(lip->occluding) << "delta_ab " << lip->delta_ab_px;
+	// The lower surface just above the lip (5..30 px up, mean ~17 px) lags the ground prediction by
+	// this much; the ground below the lip by nothing.
+	const double v_lip = 0.5 * (lip->image_a.y + lip->image_b.y);
+	double expected = 0;
+	for (int dv = 5; dv <= 30; ++dv) expected += lowerPlaneParallax(cam.rig(), CPose3D(kGap, 0, 0, 0, 0, 0), CPose3D(), 320, v_lip - dv, kStepDepth) / 26;
+	EXPECT_GT(expected, 1.0);  // ~1.5 px for 0.2 m at 3 m with this camera
+	EXPECT_NEAR(lip->delta_a_px, expected, 0.4);
+	EXPECT_NEAR(lip->delta_b_px, 0.0, 0.25);
+	EXPECT_NEAR(lip->delta_ab_px, expected, 0.5);
+	// Nothing else is occluding: every occluding edge lies on the lip.
+	for (const auto& e : r.edges)
+	{
+		if (e.occluding) { EXPECT_TRUE(nearX(e, kLipX, 0.1)) << "false occluding edge at x " << e.ground_map.point1.x; }
+	}
+	ASSERT_EQ(r.occludingGroundSegments().size(), r.occludingCount());
+}
+
+TEST(MotionDropOffDetector, PaintedLineOnFlatGroundIsNotOccluding)
+{
+	const test::SceneCamera cam(test::dataFile("painted_line.yaml"));
+	const FrameResult r = runPair(cam);
+	ASSERT_EQ(r.status, FrameStatus::Ok);
+	int measured_line_edges = 0;
+	for (const auto& e : r.edges)
+	{
+		if (e.measured && (nearX(e, 3.0, 0.05) || nearX(e, 3.1, 0.05)))
+		{
+			++measured_line_edges;
+			EXPECT_LT(std::abs(e.delta_ab_px), 0.25) << "line edge at x " << e.ground_map.point1.x;
+		}
+		EXPECT_FALSE(e.occluding) << "edge at x " << e.ground_map.point1.x << " delta_ab " << e.delta_ab_px;
+	}
+	EXPECT_EQ(measured_line_edges, 2) << "both sides of the line must be matched and measured";
+}
+
+TEST(MotionDropOffDetector, PaperFormulaAndOrbVariantsSeparateStepAndLine)
+{
+	const test::SceneCamera step(test::dataFile("step_down.yaml")), line(test::dataFile("painted_line.yaml"));
+	Params paper;
+	paper.ground_compensation = false;	// delta_a = |da1m - da2m|, delta_b = |db1m - db2m|
+	const FrameResult rs = runPair(step, paper), rl = runPair(line, paper);
+	bool lip_occluding = false;
+	for (const auto& e : rs.edges) lip_occluding |= e.occluding && nearX(e, kLipX, 0.05) && std::abs(e.ground_map.point1.y - e.ground_map.point2.y) > 2.0;
+	EXPECT_TRUE(lip_occluding);
+	for (const auto& e : rl.edges)
+	{
+		if (nearX(e, 3.0, 0.05) || nearX(e, 3.1, 0.05)) { EXPECT_FALSE(e.occluding) << "line edge delta_ab " << e.delta_ab_px; }
+	}
+	// ORB features and descriptor matching: the pair is processed and the lip is matched (on these
+	// band-limited textures ORB finds too few corners above it to measure; see the file doc).
+	Params orb;
+	orb.feature_type = "orb";
+	const FrameResult ro = runPair(step, orb);
+	EXPECT_EQ(ro.status, FrameStatus::Ok);
+	bool lip_matched = false;
+	for (const auto& e : ro.edges) lip_matched |= nearX(e, kLipX, 0.05);
+	EXPECT_TRUE(lip_matched);
+}
+
+TEST(MotionDropOffDetector, DefaultGapOfFiveFramesFindsTheStep)
+{
+	const test::SceneCamera cam(test::dataFile("step_down.yaml"));
+	MotionDropOffDetector det;	// frame_gap = 5
+	FrameResult r;
+	for (int i = 0; i <= 5; ++i)
+	{
+		const CPose3D T(i * kGap / 5, 0, 0, 0, 0, 0);
+		r = det.processFrame(cam.render(T, 10 + i), cam.rig(), T);
+		if (i < 5) { EXPECT_EQ(r.status, FrameStatus::NoPredecessor) << "frame " << i; }
+	}
+	ASSERT_EQ(r.status, FrameStatus::Ok);
+	EXPECT_EQ(r.frame, 5);
+	EXPECT_EQ(r.frame2, 0);
+	int lips = 0;
+	for (const auto& e : r.edges) lips += e.occluding && nearX(e, kLipX, 0.05) ? 1 : 0;
+	EXPECT_GE(lips, 1);
+	EXPECT_GT(r.timings.total_ms, 0.0);
+	EXPECT_GE(r.timings.total_ms, r.timings.edges_ms + r.timings.features_ms);
+}
+
+TEST(MotionDropOffDetector, StandingStillAndPureRotationGiveNoDropOffs)
+{
+	const test::SceneCamera cam(test::dataFile("step_down.yaml"));
+	Params p;
+	p.frame_gap = 1;
+	{
+		MotionDropOffDetector det(p);
+		const cv::Mat img = cam.render(CPose3D(), 1);
+		det.processFrame(img, cam.rig(), CPose3D());
+		const FrameResult r = det.processFrame(cam.render(CPose3D(), 2), cam.rig(), CPose3D());
+		EXPECT_EQ(r.status, FrameStatus::NoMotion);
+		EXPECT_TRUE(r.edges.empty());
+		EXPECT_EQ(r.occludingCount(), 0u);
+	}
+	{
+		MotionDropOffDetector det(p);
+		const CPose3D T2(0, 0, 0, 0, 0, 0), T1(0, 0, 0, 8 * M_PI / 180, 0, 0);
+		det.processFrame(cam.render(T2, 1), cam.rig(), T2);
+		const FrameResult r = det.processFrame(cam.render(T1, 2), cam.rig(), T1);
+		EXPECT_EQ(r.status, FrameStatus::PureRotation);
+		EXPECT_TRUE(r.edges.empty());
+	}
+}
+
+TEST(MotionDropOffDetector, ImagesWithoutEdgesGiveNoDropOffs)
+{
+	const test::SceneCamera cam(test::dataFile("step_down.yaml"));
+	Params p;
+	p.frame_gap = 1;
+	MotionDropOffDetector det(p);
+	const cv::Mat blank(cam.rig().height, cam.rig().width, CV_8UC3, cv::Scalar(128, 128, 128));
+	EXPECT_EQ(det.processFrame(blank, cam.rig(), CPose3D()).status, FrameStatus::NoPredecessor);
+	const FrameResult r = det.processFrame(blank, cam.rig(), CPose3D(kGap, 0, 0, 0, 0, 0));
+	EXPECT_EQ(r.status, FrameStatus::NoEdges);
+	EXPECT_EQ(r.candidate_edges, 0);
+	EXPECT_TRUE(r.edges.empty());
+}
+
+TEST(MotionDropOffDetector, ContractViolationsThrowNamingTheFrame)
+{
+	stereo::StereoRig rig;
+	rig.width = 64, rig.height = 48, rig.fx = rig.fy = 50, rig.cx = 32, rig.cy = 24;
+	MotionDropOffDetector det;
+	const cv::Mat ok(48, 64, CV_8UC1, cv::Scalar(0));
+	EXPECT_EQ(det.processFrame(ok, rig, CPose3D()).status, FrameStatus::NoPredecessor);
+	try
+	{
+		det.processFrame(cv::Mat(40, 64, CV_8UC1, cv::Scalar(0)), rig, CPose3D());
+		FAIL() << "expected an error for the image size";
+	}
+	catch (const std::invalid_argument& e)
+	{
+		EXPECT_TRUE(lsm::test::contains(e.what(), "frame 1")) << e.what();
+		EXPECT_TRUE(lsm::test::contains(e.what(), "64x40")) << e.what();
+	}
+	const double nan = std::numeric_limits<double>::quiet_NaN();
+	EXPECT_THROW(det.processFrame(ok, rig, CPose3D(nan, 0, 0, 0, 0, 0)), std::invalid_argument);
+	EXPECT_THROW(det.processFrame(cv::Mat(), rig, CPose3D()), std::invalid_argument);
+	// The failed calls consumed no frame index and left the history usable.
+	EXPECT_EQ(det.processFrame(ok, rig, CPose3D()).frame, 1);
+}
+
+TEST(MotionDropOffDetector, ParametersFromIniRejectUnknownKeysAndBadValues)
+{
+	mrpt::config::CConfigFileMemory cfg("[motion]\nframe_gap = 3\nmax_edge_slope_deg = 20\nfeature_type = orb\n");
+	Params p;
+	p.loadFromConfigFile(cfg, "motion");
+	EXPECT_EQ(p.frame_gap, 3);
+	EXPECT_DOUBLE_EQ(p.max_edge_slope_deg, 20.0);
+	EXPECT_EQ(p.feature_type, "orb");
+	const std::string unknown = lsm::test::configErrorOf([] {
+		Params q;
+		q.loadFromConfigFile(mrpt::config::CConfigFileMemory("[motion]\nframe_gapp = 3\n"), "motion");
+	});
+	EXPECT_TRUE(lsm::test::contains(unknown, "[motion] frame_gapp")) << unknown;
+	const std::string bad = lsm::test::configErrorOf([] {
+		Params q;
+		q.loadFromConfigFile(mrpt::config::CConfigFileMemory("[motion]\nframe_gap = 0\n"), "motion");
+	});
+	EXPECT_TRUE(lsm::test::contains(bad, "[motion] frame_gap")) << bad;
+	EXPECT_FALSE(lsm::test::configErrorOf([] {
+					 Params q;
+					 q.feature_type = "sift";
+					 q.validate();
+				 }).empty());
+}
+}  // namespace lsm::motion

@@ -1,0 +1,246 @@
+// Segmentation stereo: a rendered two-plane pair (ground + wall, known planes), clustering and
+// support, the bad inputs of issue 4 part 5, parameters and the factory.
+#include <gtest/gtest.h>
+#include <mrpt/config/CConfigFile.h>
+#include <mrpt/config/CConfigFileMemory.h>
+
+#include <cmath>
+
+#include "SegmentationStereoSteps.h"
+#include "SsTestScene.h"
+#include "lsm/core/Params.h"
+#include "lsm/stereo/CorrelationStereo.h"
+#include "lsm/stereo/SegmentationStereo.h"
+
+namespace lsm::stereo
+{
+namespace
+{
+std::unique_ptr<SegmentationStereo> makeSS(SegmentationStereo::Parameters p = {}, int num_disparities = 48)
+{
+	CorrelationStereo::Parameters cp;
+	cp.num_disparities = num_disparities;
+	cp.min_texture = 1.0;
+	return std::make_unique<SegmentationStereo>(p, std::make_unique<CorrelationStereo>(CorrelationStereo::Matcher::SGBM, cp));
+}
+
+bool allFinite(const cv::Mat& d)
+{
+	for (int r = 0; r < d.rows; ++r)
+		for (int c = 0; c < d.cols; ++c)
+			if (!std::isfinite(d.at<float>(r, c))) return false;
+	return true;
+}
+}  // namespace
+
+TEST(SegmentationStereo, TwoKnownPlanesWorldModel)
+{
+	const auto sc = testdata::renderTwoPlaneScene();
+	auto ss = makeSS();
+	ss->setRig(sc.rig);
+	cv::Mat d;
+	ss->compute(sc.left, sc.right, d);
+	ASSERT_EQ(d.type(), CV_32FC1);
+	ASSERT_TRUE(allFinite(d));
+	// the plane set holds the ground (z = 0) and the wall (x = 4: n = (1, 0, 0), w = -4)
+	int ground = 0;
+	const SegmentationStereo::Candidate* best_wall = nullptr;
+	const auto& set = ss->planeSet();
+	for (const auto& c : set)
+	{
+		if (c.kind == PlaneKind::Horizontal && std::abs(c.world->heightM()) < 0.025) ++ground;
+		if (c.kind == PlaneKind::Vertical && c.world->nx > 0.99 && std::abs(c.world->w + 4) < 0.2 && (!best_wall || c.support > best_wall->support)) best_wall = &c;
+	}
+	EXPECT_EQ(ground, 1) << "clustering keeps one plane near z = 0";
+	ASSERT_TRUE(best_wall);
+	EXPECT_NEAR(best_wall->world->nx, 1.0, 2e-3);
+	EXPECT_NEAR(best_wall->world->w, -4.0, 0.1);  // within the clustering distance (0.1 m ~ 0.2 px at 4 m)
+	// the segment covering the wall's centre pixel took a vertical plane of the wall
+	const int centre_seg = ss->segmentLabels().at<int>(40, 200);
+	ASSERT_EQ(sc.gt_kind.at<uint8_t>(40, 200), 2);
+	const auto& sp = ss->segmentPlanes()[centre_seg];
+	ASSERT_EQ(sp.kind, PlaneKind::Vertical);
+	EXPECT_GT(sp.world->nx, std::cos(5 * M_PI / 180));	// within the clustering angle
+	EXPECT_NEAR(sp.world->w, -4.0, 0.1);
+	// clustering: no two kept planes are similar (height 5 cm; angle 5 deg and distance 10 cm)
+	const double cos5 = std::cos(5 * M_PI / 180);
+	for (size_t i = 0; i < set.size(); ++i)
+		for (size_t j = i + 1; j < set.size(); ++j)
+		{
+			const auto &a = *set[i].world, &b = *set[j].world;
+			if (set[i].kind != set[j].kind) continue;
+			if (set[i].kind == PlaneKind::Horizontal)
+			{
+				EXPECT_GT(std::abs(a.w - b.w), 0.05);
+			}
+			if (set[i].kind == PlaneKind::Vertical)
+			{
+				EXPECT_FALSE(a.nx * b.nx + a.ny * b.ny >= cos5 && std::abs(a.w - b.w) <= 0.1);
+			}
+		}
+	// per pixel: disparity within 1 px and the right kind (columns left of the match range excluded)
+	long n = 0, good = 0, kind_ok = 0;
+	for (int r = 0; r < d.rows; ++r)
+		for (int c = 48; c < d.cols; ++c)
+		{
+			++n;
+			good += std::abs(d.at<float>(r, c) - sc.gt_px.at<float>(r, c)) <= 1.0f;
+			kind_ok += ss->planeKindMask().at<uint8_t>(r, c) == sc.gt_kind.at<uint8_t>(r, c);
+		}
+	std::printf("[ measured ] two-plane scene: %.1f %% within 1 px, %.1f %% right kind, %zu planes\n", 100.0 * good / n, 100.0 * kind_ok / n,
+				ss->planeSet().size());
+	EXPECT_GT(good, 0.95 * n);
+	EXPECT_GT(kind_ok, 0.95 * n);
+	ASSERT_EQ(ss->segmentLabels().size(), d.size());
+	EXPECT_EQ(ss->segmentPlanes().size(), static_cast<size_t>(ss->lastTimes().segments));
+}
+
+TEST(SegmentationStereo, SupportPrefersTheTruePlane)
+{
+	const auto sc = testdata::renderTwoPlaneScene();
+	const PlaneBasis basis(sc.rig);
+	ss::CostModel cost;
+	cost.width = sc.rig.width;
+	cost.max_disparity = 64;
+	WorldPlane g0{PlaneKind::Horizontal, 0, 0, 1, 0.0}, g1{PlaneKind::Horizontal, 0, 0, 1, -0.1}, wall{PlaneKind::Vertical, 1, 0, 0, -4}, wall2{PlaneKind::Vertical, 1, 0, 0, -3.6};
+	auto support = [&](const WorldPlane& w) { return ss::planeSupport(*basis.toDisparity(w), sc.left, sc.right, cost, 10, 2); };
+	std::printf("[ measured ] support ground %d, 0.1 m up %d, wall %d, wall 0.4 m nearer %d\n", support(g0), support(g1), support(wall), support(wall2));
+	EXPECT_GT(support(g0), 2 * support(g1));
+	EXPECT_GT(support(wall), 2 * support(wall2));
+	// clustering: planes 3 cm apart join, 10 cm apart do not; walls 2 deg apart join
+	std::vector<SegmentationStereo::Candidate> c(4);
+	const double a = 2 * M_PI / 180;
+	c[0].kind = c[1].kind = c[2].kind = PlaneKind::Horizontal;
+	c[0].world = g0;
+	c[1].world = WorldPlane{PlaneKind::Horizontal, 0, 0, 1, -0.03};
+	c[2].world = g1;
+	c[3].kind = PlaneKind::Vertical;
+	c[3].world = wall;
+	c[0].support = 100;	 // the best plane leads its cluster
+	c[1].support = 90;
+	const auto clusters = ss::clusterPlanes(c, SegmentationStereo::Parameters());
+	ASSERT_EQ(clusters.size(), 3u);
+	EXPECT_EQ(clusters[0], (std::vector<int>{0, 1}));
+	c.push_back(c[3]);
+	c.back().world = WorldPlane{PlaneKind::Vertical, std::cos(a), std::sin(a), 0, -4.02};
+	EXPECT_EQ(ss::clusterPlanes(c, SegmentationStereo::Parameters()).size(), 3u);
+}
+
+TEST(SegmentationStereo, BlankImagesGiveNoEstimate)
+{
+	const auto sc = testdata::renderTwoPlaneScene(160, 120, true);
+	for (const std::string model : {"world", "disparity"})
+	{
+		SegmentationStereo::Parameters p;
+		p.plane_model = model;
+		auto ss = makeSS(p, 32);
+		ss->setRig(sc.rig);
+		cv::Mat d;
+		ss->compute(sc.left, sc.right, d);
+		EXPECT_EQ(cv::countNonZero(d >= 0), 0) << model;
+		EXPECT_EQ(cv::countNonZero(ss->planeKindMask()), 0);
+		for (const auto& sp : ss->segmentPlanes()) EXPECT_EQ(sp.kind, PlaneKind::None);
+		EXPECT_TRUE(allFinite(d));
+	}
+}
+
+TEST(SegmentationStereo, SegmentWithoutDisparityTakesItsNeighboursPlane)
+{
+	// fronto-parallel textured plane at 9 px with a uniform (texture-free) patch: the patch gets no
+	// initial disparity; the energy gives it the surrounding plane
+	const cv::Mat tex = testdata::randomTexture(260, 120, 1.0, 40, 3);
+	auto pair = testdata::shiftedPair(tex, 240, 9);
+	pair.left(cv::Rect(100, 40, 40, 40)).setTo(200);
+	pair.right(cv::Rect(91, 40, 40, 40)).setTo(200);
+	SegmentationStereo::Parameters p;
+	p.plane_model = "disparity";
+	auto ss = makeSS(p, 32);
+	cv::Mat d;
+	ss->compute(testdata::bgr(pair.left), testdata::bgr(pair.right), d);
+	EXPECT_LT(cv::countNonZero(ss->initialDisparity()(cv::Rect(110, 50, 20, 20)) >= 0), 40);
+	const auto st = testdata::roiStats(d, cv::Rect(105, 45, 30, 30), 9.0, 1.0);
+	EXPECT_GT(st.correct, 0.95);
+	EXPECT_GT(testdata::roiStats(d, cv::Rect(40, 10, 190, 100), 9.0, 1.0).correct, 0.95);
+	EXPECT_TRUE(allFinite(d));
+	// with min_valid_fraction the patch's segment has no estimate instead
+	p.min_valid_fraction = 0.5;
+	auto ss2 = makeSS(p, 32);
+	ss2->compute(testdata::bgr(pair.left), testdata::bgr(pair.right), d);
+	EXPECT_EQ(cv::countNonZero(d(cv::Rect(110, 50, 20, 20)) >= 0), 0);
+	EXPECT_EQ(ss2->segmentPlanes()[ss2->segmentLabels().at<int>(60, 120)].kind, PlaneKind::None);
+	EXPECT_GT(testdata::roiStats(d, cv::Rect(40, 10, 50, 100), 9.0, 1.0).correct, 0.95);
+}
+
+TEST(SegmentationStereo, CandidateSetCollapsingToOnePlane)
+{
+	const cv::Mat tex = testdata::randomTexture(260, 100, 1.0, 40, 4);
+	const auto pair = testdata::shiftedPair(tex, 240, 6);
+	SegmentationStereo::Parameters p;
+	p.plane_model = "disparity";
+	p.fronto_step_px = 0;
+	p.cluster_disparity_px = 64;
+	p.cluster_slope = 10;
+	auto ss = makeSS(p, 16);
+	cv::Mat d;
+	ss->compute(testdata::bgr(pair.left), testdata::bgr(pair.right), d);
+	ASSERT_EQ(ss->planeSet().size(), 1u);
+	EXPECT_GT(testdata::roiStats(d, cv::Rect(0, 0, 240, 100), 6.0, 0.5).correct, 0.99);
+	EXPECT_EQ(ss->lastTimes().expansion_moves, 0);
+}
+
+TEST(SegmentationStereo, ContractViolations)
+{
+	const auto sc = testdata::renderTwoPlaneScene(160, 120);
+	auto ss = makeSS();
+	cv::Mat d;
+	EXPECT_THROW(ss->compute(sc.left, sc.right, d), std::invalid_argument);  // world model without rig
+	auto rig = sc.rig;
+	rig.width = 320;
+	ss->setRig(rig);
+	EXPECT_THROW(ss->compute(sc.left, sc.right, d), std::invalid_argument);  // rig of another size
+	EXPECT_THROW(ss->compute(sc.left, cv::Mat(), d), std::invalid_argument);
+	StereoRig bad;
+	EXPECT_THROW(ss->setRig(bad), std::invalid_argument);
+}
+
+TEST(SegmentationStereo, ParametersAndFactory)
+{
+	mrpt::config::CConfigFileMemory cfg;
+	cfg.write("stereo_ss", "method", "ss");
+	cfg.write("stereo_ss", "plane_model", "disparity");
+	cfg.write("stereo_ss", "seg_k", 80);
+	cfg.write("stereo_cs", "num_disparities", 32);
+	auto alg = createDisparityAlgorithm(cfg, "stereo_ss");
+	EXPECT_EQ(alg->name(), "ss");
+	EXPECT_EQ(alg->maxDisparityPx(), 31);
+	EXPECT_EQ(dynamic_cast<SegmentationStereo&>(*alg).parameters().seg_k, 80);
+	// the shipped example is complete and holds the defaults
+	mrpt::config::CConfigFile shipped(std::string(LSM_SOURCE_DIR) + "/config/stereo-ss.ini");
+	SegmentationStereo::Parameters from_file;
+	from_file.loadFromConfigFile(shipped, "stereo_ss");
+	const SegmentationStereo::Parameters defaults;
+	EXPECT_EQ(from_file.seg_k, defaults.seg_k);
+	EXPECT_EQ(from_file.support_step_px, defaults.support_step_px);
+	EXPECT_EQ(from_file.label_rings, defaults.label_rings);
+	EXPECT_EQ(from_file.initial_weight, defaults.initial_weight);
+	EXPECT_EQ(from_file.plane_model, "world");
+	EXPECT_EQ(createDisparityAlgorithm(shipped, "stereo_ss")->name(), "ss");
+	auto bad = [](const std::string& key, const std::string& value) {
+		mrpt::config::CConfigFileMemory c;
+		c.write("stereo_ss", key, value);
+		SegmentationStereo::Parameters p;
+		EXPECT_THROW(p.loadFromConfigFile(c, "stereo_ss"), lsm::ConfigError) << key << " = " << value;
+	};
+	bad("seg_kk", "1");
+	bad("initial_method", "ss");
+	bad("plane_model", "slanted");
+	bad("segmenter", "slic");
+	bad("seg_k", "0");
+	bad("support_step_px", "0");
+	bad("horizontal_max_m", "-5");
+	bad("smoothness_weight", "abc");
+	bad("initial_section", "stereo_ss");
+	bad("min_valid_fraction", "1.5");
+}
+
+}  // namespace lsm::stereo
