@@ -107,6 +107,12 @@ print("""## Reading the numbers (CS, December 2026)
   noise breaks the ramp into small regions whose planes are poorly constrained.
 - **Latency** (median frames from first sight to the first correct unsafe label) is long on scenes
   whose hazards are first seen far away (40-70 frames), short where they are seen close (4-9 frames).
+- **SS+MD** (segmentation stereo, evidence grids, §VI rules, motion cue fused): the plane-based
+  depth is far cleaner than CS's per-pixel SGBM on the floor (ramp: PR 86 / RC 94 against CS's
+  59 / 99), but the §VI height bands have no reachability: the ramp's upper part and the sidewalk's
+  street (reachable through the curb cut in the truth) come out ABOVE / BELOW_GROUND, and walls'
+  feet and table undersides cost precision indoors. The motion cue finds the frontal drops it sees
+  (localization about 0.05 m) and no lateral ones, as in the paper.
 - **Speed**: 10.6-13.3 frames/s median per frame with all stages (including PNG decoding of the
   external images), below the 20 frames/s target; per-stage times are in each report.json and in
   docs/BENCHMARKS.md.
