@@ -61,15 +61,15 @@ for m in methods:
         print("\nMotion cue per drop-off (the motion grid's instances against the true lips: detected = a motion")
         print("cell within 0.15 m; localization = median distance to the lip of the motion cells within 0.5 m;")
         print("false = motion instances farther than 0.5 m from every lip):\n")
-        print("| scene | true drop-offs | detected | localization [m] | false drop-offs |")
-        print("|---|---|---|---|---|")
+        print("| scene | true drop-offs | detected | frontal (robot drives at the lip) | frontal detected | localization [m] | false drop-offs |")
+        print("|---|---|---|---|---|---|---|")
         for s in SCENES:
             r = json.load(open(f"{out}/maps/{m}/{s}/report.json"))
             md = r.get("md_dropoffs")
             if not md:
                 continue
-            loc = ", ".join(fmt(d["localization_error_m"]) for d in md["per_dropoff"] if d["detected"]) or "-"
-            print(f"| {s} | {md['true_dropoffs']} | {md['detected']} | {loc} | {md['false_dropoffs']} |")
+            loc = ", ".join(f"{d['localization_error_m']:.2f}" for d in md["per_dropoff"] if d["detected"] and d["localization_error_m"] is not None) or "-"
+            print(f"| {s} | {md['true_dropoffs']} | {md['detected']} | {md.get('frontal', '-')} | {md.get('frontal_detected', '-')} | {loc} | {md['false_dropoffs']} |")
     print()
 
 print("## Speed per stage (median ms per frame, from each report.json)\n")

@@ -53,26 +53,26 @@ inline std::string buildTestSceneText()
  * simulation is cached in the build tree (LSM_PIPELINE_SIM_CACHE/<key>), keyed by the scene
  * text, config/sim.ini and the size and time of lsm-sim and its libraries. A new entry is built
  * under a temporary name and renamed, so concurrent test processes never see half of one. */
-inline std::string simulatedSceneDir()
+inline std::string simulatedSceneDir(const std::string& scene_text = buildTestSceneText(), const std::string& stem = "pipe")
 {
-	std::string key_text = buildTestSceneText() + readTextFile(std::string(LSM_SOURCE_DIR) + "/config/sim.ini");
+	std::string key_text = scene_text + readTextFile(std::string(LSM_SOURCE_DIR) + "/config/sim.ini");
 	std::stringstream files(LSM_SIM_STAMP_FILES);
 	for (std::string f; std::getline(files, f, '|');)
 		key_text += f + std::to_string(fs::file_size(f)) + std::to_string(fs::last_write_time(f).time_since_epoch().count());
 	const fs::path cache(LSM_PIPELINE_SIM_CACHE);
-	const fs::path dir = cache / ("pipe_" + std::to_string(std::hash<std::string>()(key_text)));
+	const fs::path dir = cache / (stem + "_" + std::to_string(std::hash<std::string>()(key_text)));
 	if (fs::exists(dir / "done")) return dir.string();
 	std::error_code ec;
 	for (const auto& e : fs::directory_iterator(cache, ec))	 // entries of older builds (not ours, not in the making)
 	{
 		const std::string name = e.path().filename().string();
-		if (name != dir.filename().string() && name.find(".tmp") == std::string::npos) fs::remove_all(e.path(), ec);
+		if (name.rfind(stem + "_", 0) == 0 && name != dir.filename().string() && name.find(".tmp") == std::string::npos) fs::remove_all(e.path(), ec);
 	}
 	const fs::path tmp = cache / (dir.filename().string() + ".tmp" + std::to_string(::getpid()));
 	fs::remove_all(tmp);
 	fs::create_directories(tmp);
-	std::ofstream((tmp / "pipe.yaml").string()) << buildTestSceneText();
-	const auto r = runCommand(std::string("'") + LSM_SIM_BIN + "' -q -s '" + (tmp / "pipe.yaml").string() + "' -o '" + tmp.string() + "'",
+	std::ofstream((tmp / (stem + ".yaml")).string()) << scene_text;
+	const auto r = runCommand(std::string("'") + LSM_SIM_BIN + "' -q -s '" + (tmp / (stem + ".yaml")).string() + "' -o '" + tmp.string() + "'",
 							  (tmp / "sim").string());
 	if (r.exit_code != 0) throw std::runtime_error("lsm-sim failed:\n" + r.all());
 	std::ofstream((tmp / "done").string()) << "ok\n";

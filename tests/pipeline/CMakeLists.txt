@@ -6,6 +6,7 @@ lsm_add_test(test_pipeline
     test_lsm_build_app.cpp
     test_lsm_build_errors.cpp
     test_lsm_build_methods.cpp
+    test_lsm_build_motion.cpp
   DEPS lsm::all nlohmann_json::nlohmann_json opencv_imgcodecs opencv_imgproc
   # ctest names are the GoogleTest names (FrameRange.*, LsmBuildApp.*, ...): run them with ctest -L pipeline
   PROPERTIES LABELS pipeline)

@@ -113,7 +113,27 @@ nlohmann::json rampSlopes(const SafetyMapData& m, const SafetyMapData& gt)
  * true drop-off is detected when a motion instance has a cell within 0.15 m of its lip; its
  * localization error is the median distance to the lip of the motion cells within 0.5 m of it;
  * a motion instance farther than 0.5 m from every lip is a false drop-off. */
-nlohmann::json motionDropOffScore(const CMotionDropOffGrid& motion, const std::string& gt_dir)
+/** True when the robot drove at the lip: at some frame the lip point nearest to the robot lies within
+ * 30 deg of its heading and 6 m, and the lip runs across the heading (more than 45 deg from it). The
+ * paper's motion cue detects such frontal drop-offs only; lateral ones (a curb along the route) not. */
+bool isFrontal(const sim::DropOffInstance& d, const TimedPoses& poses)
+{
+	if (d.polyline.size() < 2) return false;
+	const Eigen::Vector2d dir = (d.polyline.back() - d.polyline.front()).normalized();
+	for (const auto& tp : poses)
+	{
+		const Eigen::Vector2d p(tp.pose.x(), tp.pose.y()), h(std::cos(tp.pose.yaw()), std::sin(tp.pose.yaw()));
+		if (std::abs(h.dot(dir)) > std::cos(M_PI / 4)) continue;  // lip along the heading: lateral
+		for (const auto& q : d.polyline)
+		{
+			const Eigen::Vector2d v = q - p;
+			if (v.norm() <= 6.0 && v.normalized().dot(h) >= std::cos(M_PI / 6)) return true;
+		}
+	}
+	return false;
+}
+
+nlohmann::json motionDropOffScore(const CMotionDropOffGrid& motion, const std::string& gt_dir, const TimedPoses& poses)
 {
 	const auto inst = safety::motionDropOffInstances(motion);
 	const std::string path = (fs::path(gt_dir) / "dropoffs.json").string();
@@ -132,9 +152,10 @@ nlohmann::json motionDropOffScore(const CMotionDropOffGrid& motion, const std::s
 	};
 	nlohmann::json per = nlohmann::json::array();
 	std::vector<bool> near_truth(inst.size(), false);
-	int detected = 0;
+	int detected = 0, frontal = 0, frontal_detected = 0;
 	for (const auto& d : truth)
 	{
+		const bool is_frontal = isFrontal(d, poses);
 		double nearest = 1e9;
 		std::vector<double> err;
 		for (size_t k = 0; k < inst.size(); ++k)
@@ -146,11 +167,15 @@ nlohmann::json motionDropOffScore(const CMotionDropOffGrid& motion, const std::s
 			}
 		const bool hit = nearest <= 0.15;
 		detected += hit;
-		per.push_back({{"id", d.id}, {"height_m", d.height_m}, {"detected", hit}, {"nearest_cell_m", orNull(nearest < 1e9 ? nearest : std::nan(""))},
+		frontal += is_frontal;
+		frontal_detected += is_frontal && hit;
+		per.push_back({{"id", d.id}, {"height_m", d.height_m}, {"frontal", is_frontal}, {"detected", hit}, {"nearest_cell_m", orNull(nearest < 1e9 ? nearest : std::nan(""))},
 					   {"localization_error_m", orNull(median(err))}});
 	}
 	const int false_dropoffs = static_cast<int>(std::count(near_truth.begin(), near_truth.end(), false));
-	return {{"instances", inst.size()}, {"true_dropoffs", truth.size()}, {"detected", detected}, {"false_dropoffs", false_dropoffs}, {"per_dropoff", per}};
+	return {{"instances", inst.size()},		 {"true_dropoffs", truth.size()},			{"detected", detected},
+			{"frontal", frontal},				 {"frontal_detected", frontal_detected}, {"false_dropoffs", false_dropoffs},
+			{"per_dropoff", per}};
 }
 
 nlohmann::json latency(const CSafetyGridMap& map, const SafetyMapData& gt)
@@ -237,7 +262,7 @@ void BuildReport::addGroundTruth(const MapBuilder& mb, const BuildOptions& opt)
 	table_ = rep.tableText();
 	j_["ramps"] = rampSlopes(m, gt);
 	j_["dropoffs"] = dropOffCoverage(m, gt, mb.framePoses(), mb.parameters().first_frame, opt.gt_dir, 0.15);
-	if (const auto* motion = mb.motionGrid()) j_["md_dropoffs"] = motionDropOffScore(*motion, opt.gt_dir);
+	if (const auto* motion = mb.motionGrid()) j_["md_dropoffs"] = motionDropOffScore(*motion, opt.gt_dir, mb.framePoses());
 	j_["latency"] = latency(mb.safetyMap(), gt);
 	const std::string tum = (fs::path(opt.gt_dir) / "trajectory.tum").string();
 	if (fs::exists(tum))
