@@ -13,7 +13,9 @@ lsm_add_library(eval
     src/DisparityEvaluation_io.cpp
     src/DisparityCommand.cpp
     src/DisparityCommand_report.cpp
+    src/SafetyFigure.cpp
+    src/FigureCommand.cpp
     src/EvalApp.cpp
   PUBLIC_DEPS lsm::core opencv_core
-  PRIVATE_DEPS nlohmann_json::nlohmann_json lsm::tclap lsm::stereo opencv_imgcodecs)
+  PRIVATE_DEPS nlohmann_json::nlohmann_json lsm::tclap lsm::stereo opencv_imgcodecs opencv_imgproc)
 target_compile_definitions(lsm_eval PRIVATE LSM_VERSION="${PROJECT_VERSION}")

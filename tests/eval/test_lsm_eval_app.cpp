@@ -107,7 +107,7 @@ TEST(EvalApp, CommandLineErrors)
 	EXPECT_THROW(app.initialize(7, badFlag), std::runtime_error);
 	const char* missing[] = {"lsm-eval", "cells", "--gt", "a"};
 	EXPECT_THROW(app.initialize(4, missing), std::runtime_error);
-	EXPECT_EQ(EvalApp::subcommandNames(), (std::vector<std::string>{"cells", "disparity"}));
+	EXPECT_EQ(EvalApp::subcommandNames(), (std::vector<std::string>{"cells", "disparity", "figure"}));
 }
 
 TEST_F(EvalAppFiles, BinaryEndToEndTwoSequences)

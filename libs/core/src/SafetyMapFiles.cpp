@@ -181,6 +181,19 @@ SafetyMapData readSafetyMap(const std::string& dir)
 	return m;
 }
 
+Rgb cellDisplayColour(const SafetyMapData& m, size_t i)
+{
+	const Label l = static_cast<Label>(m.labels[i]);
+	Rgb c = labelColour(l);
+	if (l == Label::Ground && !m.slope_deg.empty() && std::isfinite(m.slope_deg[i]) && m.slope_deg[i] >= 3.0f)
+	{
+		// Ramps: tint towards amber, stronger with slope (full at 15 deg).
+		const float t = std::min(1.0f, m.slope_deg[i] / 15.0f);
+		c = {255, static_cast<uint8_t>(255 - 70 * t), static_cast<uint8_t>(255 - 200 * t)};
+	}
+	return c;
+}
+
 void writeSafetyMapPng(const std::string& path, const SafetyMapData& m, const std::vector<std::pair<double, double>>& path_xy)
 {
 	const auto& g = m.geom;
@@ -188,15 +201,7 @@ void writeSafetyMapPng(const std::string& path, const SafetyMapData& m, const st
 	for (int iy = 0; iy < g.height; ++iy)
 		for (int ix = 0; ix < g.width; ++ix)
 		{
-			const size_t i = g.linear(ix, iy);
-			const Label l = static_cast<Label>(m.labels[i]);
-			Rgb c = labelColour(l);
-			if (l == Label::Ground && !m.slope_deg.empty() && std::isfinite(m.slope_deg[i]) && m.slope_deg[i] >= 3.0f)
-			{
-				// Ramps: tint towards amber, stronger with slope (full at 15 deg).
-				const float t = std::min(1.0f, m.slope_deg[i] / 15.0f);
-				c = {255, static_cast<uint8_t>(255 - 70 * t), static_cast<uint8_t>(255 - 200 * t)};
-			}
+			const Rgb c = cellDisplayColour(m, g.linear(ix, iy));
 			img.at<cv::Vec3b>(g.height - 1 - iy, ix) = cv::Vec3b(c.b, c.g, c.r);
 		}
 	std::vector<cv::Point> pts;

@@ -6,6 +6,7 @@
 
 #include "CellsCommand.h"
 #include "DisparityCommand.h"
+#include "FigureCommand.h"
 
 namespace lsm::eval
 {
@@ -26,6 +27,8 @@ const std::vector<SubcommandEntry>& subcommands()
 		 [] { return std::make_unique<CellsCommand>(); }},
 		{"disparity", "disparity images vs Middlebury / KITTI ground truth (bad pixels, D1), from files or a matcher run here",
 		 [] { return std::make_unique<DisparityCommand>(); }},
+		{"figure", "ground truth beside safety maps in one PNG, the 2008 paper's Fig. 5 style (path, numbered drop-offs)",
+		 [] { return std::make_unique<FigureCommand>(); }},
 	};
 	return table;
 }

@@ -49,6 +49,10 @@ void writeSafetyMap(const std::string& dir, const SafetyMapData& m);
  * missing file, a bad key, a size mismatch or a pixel value that is not a label code. */
 SafetyMapData readSafetyMap(const std::string& dir);
 
+/** Display colour of cell `i` (linear index) in safety_map.png: labelColour(), GROUND tinted
+ * towards amber by its slope (from 3 deg, full at 15 deg) when the map has a slope layer. */
+Rgb cellDisplayColour(const SafetyMapData& m, size_t i);
+
 /** Colour rendering for people (safety_map.png): Fig. 5 colours, GROUND tinted by slope, and the
  * robot path (map-frame x, y points) drawn in red when given. */
 void writeSafetyMapPng(const std::string& path, const SafetyMapData& m, const std::vector<std::pair<double, double>>& path_xy = {});
