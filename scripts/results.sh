@@ -31,3 +31,5 @@ for m in "${METHODS[@]}"; do
 done
 python3 "$ROOT/docs/make_results.py" "$OUT" "${METHODS[@]}" > "$ROOT/docs/RESULTS.md"
 echo "results: wrote $ROOT/docs/RESULTS.md"
+# One Fig. 5-style figure per scene (ground truth beside SS+MD and CS+MD) into docs/figures/.
+LSM_NO_BUILD=1 LSM_BUILD_DIR="${LSM_BUILD_DIR:-$ROOT/build}" "$ROOT/scripts/make_figures.sh" "$OUT" "$ROOT/docs/figures"
