@@ -95,6 +95,48 @@ TEST(SegmentationStereo, TwoKnownPlanesWorldModel)
 	EXPECT_EQ(ss->segmentPlanes().size(), static_cast<size_t>(ss->lastTimes().segments));
 }
 
+TEST(SegmentationStereo, ViewAngleGateDropsVerticalPlanesSeenAtGrazingAngles)
+{
+	const auto sc = testdata::renderTwoPlaneScene();
+	auto ss0 = makeSS();
+	ss0->setRig(sc.rig);
+	cv::Mat d;
+	ss0->compute(sc.left, sc.right, d);
+	const int seg = ss0->segmentLabels().at<int>(40, 200);	// a wall segment (x = 4, normal (1, 0, 0))
+	ASSERT_EQ(ss0->segmentPlanes()[seg].kind, PlaneKind::Vertical);
+	// The angle between the line of sight to the segment's centroid and the wall, by hand: the ray
+	// R_robot_cam ((c - cx) / fx, (r - cy) / fy, 1) against the segment's wall plane normal.
+	double sc_sum = 0, sr_sum = 0;
+	long n = 0;
+	for (int r = 0; r < d.rows; ++r)
+		for (int c = 0; c < d.cols; ++c)
+			if (ss0->segmentLabels().at<int>(r, c) == seg) sc_sum += c, sr_sum += r, ++n;
+	const double cc = sc_sum / n, rr = sr_sum / n;
+	const auto R = sc.rig.T_robot_cam.getRotationMatrix();
+	const double v[3] = {(cc - sc.rig.cx) / sc.rig.fx, (rr - sc.rig.cy) / sc.rig.fy, 1.0};
+	double g[3];
+	for (int i = 0; i < 3; ++i) g[i] = R(i, 0) * v[0] + R(i, 1) * v[1] + R(i, 2) * v[2];
+	const auto& w = *ss0->segmentPlanes()[seg].world;	// the fitted wall plane (within 5 deg of the true one)
+	const double angle_deg = std::asin(std::abs(w.nx * g[0] + w.ny * g[1] + w.nz * g[2]) / std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2])) * 180 / M_PI;
+	std::printf("[ measured ] wall segment seen at %.1f deg from its plane\n", angle_deg);
+	ASSERT_GT(angle_deg, 10.0);
+	ASSERT_LT(angle_deg, 88.0);  // gate + 2 must stay within [0, 90]
+	for (const double gate : {angle_deg - 2.0, angle_deg + 2.0})
+	{
+		SegmentationStereo::Parameters p;
+		p.min_view_angle_deg = gate;
+		auto ss = makeSS(p);
+		ss->setRig(sc.rig);
+		ss->compute(sc.left, sc.right, d);
+		const int s2 = ss->segmentLabels().at<int>(40, 200);
+		const bool kept = ss->segmentPlanes()[s2].kind == PlaneKind::Vertical;
+		EXPECT_EQ(kept, gate < angle_deg) << "gate " << gate;
+		if (!kept) EXPECT_EQ(d.at<float>(40, 200), kInvalidDisparity);
+		// the ground (horizontal planes) is never gated
+		EXPECT_EQ(ss->planeKindMask().at<uint8_t>(d.rows - 10, d.cols / 2), static_cast<uint8_t>(PlaneKind::Horizontal));
+	}
+}
+
 TEST(SegmentationStereo, SupportPrefersTheTruePlane)
 {
 	const auto sc = testdata::renderTwoPlaneScene();

@@ -182,10 +182,21 @@ void SegmentationStereo::writeOutputs(const std::vector<int>& label_of, cv::Mat&
 	const int W = labels_.cols, H = labels_.rows;
 	const double max_d = impl_->cost.max_disparity;
 	segment_planes_.assign(table.count, SegmentPlane());
+	const bool view_gate = p_.min_view_angle_deg > 0 && p_.worldModel() && rig_;
+	const std::optional<PlaneBasis> basis = view_gate ? std::optional<PlaneBasis>(PlaneBasis(*rig_)) : std::nullopt;
+	const double min_sin = std::sin(p_.min_view_angle_deg * M_PI / 180.0);
 	for (int s = 0; s < table.count; ++s)
 		if (label_of[s] >= 0 && (p_.min_valid_fraction <= 0 || validFraction(table, initial_disp_, s) >= p_.min_valid_fraction))
 		{
 			const auto& c = planes_[label_of[s]];
+			if (basis && c.kind == PlaneKind::Vertical && c.world)
+			{
+				// sin of the angle between the line of sight (robot-frame ray of the centroid) and the plane
+				const auto g = basis->feature(table.centroid_c[s], table.centroid_r[s]);
+				const double n = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+				const double sin_view = n > 0 ? std::abs(c.world->nx * g[0] + c.world->ny * g[1] + c.world->nz * g[2]) / n : 0.0;
+				if (sin_view < min_sin) continue;  // grazing: no estimate
+			}
 			segment_planes_[s] = {c.kind, c.disparity, c.world};
 		}
 	disparity_px.create(H, W, CV_32FC1);

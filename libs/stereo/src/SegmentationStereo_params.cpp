@@ -25,7 +25,7 @@ void SegmentationStereo::Parameters::loadFromConfigFile(const mrpt::config::CCon
 					  "fit_ransac_iterations", "fit_irls_iterations", "fit_min_pixels", "fit_min_inlier_fraction", "fit_max_samples", "horizontal_min_m",
 					  "horizontal_max_m", "horizontal_step_m", "fronto_step_px", "cluster_height_m", "cluster_angle_deg", "cluster_distance_m",
 					  "cluster_disparity_px", "cluster_slope", "support_threshold", "support_step_px", "cost_truncation", "outside_cost", "initial_weight", "initial_truncation_px",
-					  "cost_sample_step", "smoothness_weight", "max_expansion_cycles", "label_rings", "label_top_support", "min_valid_fraction"});
+					  "cost_sample_step", "smoothness_weight", "max_expansion_cycles", "label_rings", "label_top_support", "min_valid_fraction", "min_view_angle_deg"});
 	LSM_LOAD_PARAM(initial_method);
 	LSM_LOAD_PARAM(initial_section);
 	LSM_LOAD_PARAM(plane_model);
@@ -60,6 +60,7 @@ void SegmentationStereo::Parameters::loadFromConfigFile(const mrpt::config::CCon
 	LSM_LOAD_PARAM(label_rings);
 	LSM_LOAD_PARAM(label_top_support);
 	LSM_LOAD_PARAM(min_valid_fraction);
+	LSM_LOAD_PARAM(min_view_angle_deg);
 	validate(section);
 }
 
@@ -103,6 +104,7 @@ void SegmentationStereo::Parameters::validate(const std::string& section) const
 	requireInRange(section, "label_rings", label_rings, 0, 10);
 	requireInRange(section, "label_top_support", label_top_support, 0, 10000);
 	requireInRange(section, "min_valid_fraction", min_valid_fraction, 0, 1);
+	requireInRange(section, "min_view_angle_deg", min_view_angle_deg, 0, 90);
 }
 
 void SegmentationStereo::Parameters::saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const
@@ -140,6 +142,7 @@ void SegmentationStereo::Parameters::saveToConfigFile(mrpt::config::CConfigFileB
 	MRPT_SAVE_CONFIG_VAR_COMMENT(max_expansion_cycles, "alpha-expansion passes over all planes");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(label_rings, "label pruning: planes of segments within this many adjacency steps; 0 = all planes");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(label_top_support, "... plus this many best-supported planes");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(min_view_angle_deg, "world: vertical planes seen at less than this angle from the line of sight get no estimate; 0 = off");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(min_valid_fraction, "segments with fewer valid initial disparities get no estimate; 0 = all get a plane");
 }
 

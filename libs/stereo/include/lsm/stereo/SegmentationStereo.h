@@ -104,6 +104,10 @@ class SegmentationStereo : public DisparityAlgorithm
 		int max_expansion_cycles = 2;  //!< alpha-expansion passes over all planes, [1, 100]
 		int label_rings = 1;  //!< label pruning: a segment may take the planes of segments within this many adjacency steps (+ label_top_support); 0 = every plane (paper), [0, 10]
 		int label_top_support = 8;	 //!< ... and the planes of largest support, [0, 10000]
+		/** World mode: a segment whose vertical plane meets the line of sight to the segment's centroid
+		 * at less than this angle gets no estimate (0 = off, the paper). Such grazing planes put the
+		 * segment's pixels along the rays, over metres of depth: streaks of phantom wall. [0, 90] */
+		double min_view_angle_deg = 0;
 		double min_valid_fraction = 0;	//!< segments with a smaller fraction of valid initial disparities get no estimate (0 = every segment gets its plane, the paper), [0, 1]
 		/** @} */
 
