@@ -1,5 +1,5 @@
 // lsm-build with the other methods end to end on the short simulated rawlog of BuildTestScene.h:
-// segmentation stereo (ss: SS disparity, the two evidence grids, the 2008 §VI projection rules),
+// segmentation stereo (ss: SS disparity, the two evidence grids, the 2008 §VI projection rules or the 2009 analysis),
 // and cs with the §VI rules in place of the 2009 analysis. Same scene, cells computed from its
 // geometry; bounds a little under what was measured (printed by each test).
 #include <gtest/gtest.h>
@@ -61,6 +61,29 @@ TEST_F(LsmBuildMethods, SegmentationStereoLabelsTheSceneGeometry)
 	EXPECT_FALSE(rep.contains("voxel_map"));
 	// Table II from --gt: computed, and the hazards found.
 	EXPECT_GE(rep["metrics"]["metrics"]["rc_pct"].get<double>(), 80.0) << rep["metrics"].dump();
+}
+
+TEST_F(LsmBuildMethods, SegmentationStereoWithTheAnalysis)
+{
+	// ss with the 2009 analysis ([safety]) on the two evidence grids in place of the §VI rules.
+	const std::string cfg = writeConfig(path("ss-ana.ini"), {{{"build", "safety_rules", "analysis"}}}, ssConfig());
+	const auto r = runBuild("-q -r '" + rawlog() + "' -c '" + cfg + "' -o '" + path("out") + "' -g '" + gtDir() + "'", path("run"));
+	ASSERT_EQ(r.exit_code, 0) << r.all();
+	const SafetyMapData m = readSafetyMap(path("out"));
+	const SafetyMapData gt = readSafetyMap(gtDir());
+	EXPECT_EQ(m.method, "ss");
+	const double tol = 2 * m.geom.resolution_m;
+	const auto box = countAndPrint("box core (ss, analysis)", m, kBoxX0 + tol, kBoxY0 + tol, kBoxX1 - tol, kBoxY1 - tol);
+	ASSERT_GT(box.cells, 0);
+	EXPECT_GE(box.share(Label::AboveGround), 0.9) << box.text();  // measured 64/64
+	const auto ahead = countAndPrint("floor ahead (ss, analysis)", m, kRouteEndX + 0.1, -0.6, kBoxX0 - tol, kBoxY0 - tol);
+	EXPECT_GE(ahead.share(Label::Ground), 0.9) << ahead.text();	// measured 160/160
+	// The lower floor (0.2 m down) is observed. Known shortfall, not asserted: reachability leaks
+	// into it through the blurred 5 cm evidence heights at the step (measured 1090 of 1120 cells
+	// GROUND, 8 BELOW_GROUND); the §VI rules label it BELOW_GROUND (test above).
+	const auto lower = countAndPrint("lower floor (seen; ss, analysis)", m, kStepX + tol, -1.0, kWallX - kWallThickness / 2 - 0.5, 1.0, &gt);
+	ASSERT_GT(lower.cells, 200);
+	EXPECT_GE(lower.known(), lower.cells / 2) << lower.text();
 }
 
 TEST_F(LsmBuildMethods, MethodFlagOverridesTheConfigAndUnknownMethodsAreErrors)

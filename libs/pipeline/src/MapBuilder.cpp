@@ -48,8 +48,6 @@ void MapBuilder::Parameters::loadFromConfigFile(const mrpt::config::CConfigFileB
 	if (safety_rules.empty()) safety_rules = method.rfind("ss", 0) == 0 ? "projection" : "analysis";
 	if (safety_rules != "analysis" && safety_rules != "projection")
 		throwConfigError(section, "safety_rules", "unknown rules '" + safety_rules + "' (available: analysis, projection)");
-	if (method.rfind("ss", 0) == 0 && safety_rules == "analysis")
-		throwConfigError(section, "safety_rules", "the 2009 analysis needs the log-odds voxel map of method cs; ss uses projection");
 	requireInRange(section, "first_frame", first_frame, 0, 1e9);
 	requireInRange(section, "last_frame", last_frame, -1, 1e9);
 	requireInRange(section, "safety_every_n", safety_every_n, 1, 1000);
@@ -60,7 +58,7 @@ void MapBuilder::Parameters::loadFromConfigFile(const mrpt::config::CConfigFileB
 void MapBuilder::Parameters::saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const
 {
 	MRPT_SAVE_CONFIG_VAR_COMMENT(method, "cs | ss | md | cs+md | ss+md");
-	MRPT_SAVE_CONFIG_VAR_COMMENT(safety_rules, "analysis (2009, cs) | projection (2008 §VI)");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(safety_rules, "analysis (2009; cs: voxel map, ss: evidence grids) | projection (2008 §VI)");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(stereo_label, "sensorLabel of the stereo camera (empty = any)");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(first_frame, "first stereo frame processed");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(last_frame, "stop before this stereo frame (-1 = end)");

@@ -113,13 +113,13 @@ void MapBuilder::runSafety(const mrpt::poses::CPose3D& T, int frame)
 	StageTimer::Scope s(timer_, "safety");
 	if (!uses_stereo_)
 		local_ = motion_->asLabelMap();	 // md alone: DROP_OFF_EDGE where the motion grid says so
-	else if (uses_ss_)
-		local_ = impl_->projection.project(*evidence_, T.z());	// §VI rules, ground = the robot's level
 	else if (p_.safety_rules == "projection")
-		local_ = impl_->projection.project(*voxels_, T.z());
+		local_ = uses_ss_ ? impl_->projection.project(*evidence_, T.z())	 // §VI rules, ground = the robot's level
+						  : impl_->projection.project(*voxels_, T.z());
 	else
 	{
-		const auto cols = safety::SafetyAnalyzer::extractColumns(*voxels_);
+		// 2009 analysis: on the log-odds voxels (cs) or on the two evidence grids (ss)
+		const auto cols = uses_ss_ ? safety::SafetyAnalyzer::extractColumns(*evidence_) : safety::SafetyAnalyzer::extractColumns(*voxels_);
 		auto analysis = impl_->analyzer.analyze(cols, T.x(), T.y(), T.z());
 		local_ = std::move(analysis.map);
 	}

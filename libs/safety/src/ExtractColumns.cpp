@@ -1,14 +1,16 @@
-// Step 1 of the safety analysis: voxel columns -> vertical runs of occupied voxels.
+// Step 1 of the safety analysis: voxel columns (log-odds map or the two evidence grids) -> vertical runs of occupied cells.
 #include <algorithm>
 
+#include "lsm/maps/CEvidenceVoxelMap.h"
 #include "lsm/maps/CLogOddsVoxelMap.h"
 #include "lsm/safety/SafetyAnalyzer.h"
 
 namespace lsm::safety
 {
-ColumnSurfaces SafetyAnalyzer::extractColumns(const CLogOddsVoxelMap& map)
+namespace
 {
-	const auto& vg = map.geometry();
+ColumnSurfaces emptyColumns(const VoxelGridGeometry& vg)
+{
 	ColumnSurfaces out;
 	out.geom.width = vg.nx;
 	out.geom.height = vg.ny;
@@ -16,33 +18,86 @@ ColumnSurfaces SafetyAnalyzer::extractColumns(const CLogOddsVoxelMap& map)
 	out.geom.origin_x_m = vg.x0;
 	out.geom.origin_y_m = vg.y0;
 	out.columns.assign(out.geom.cellCount(), {});
+	return out;
+}
+
+/** Runs of matter(iz) in one column (a gap of two or more free cells starts a new run); close(lo, top) per run. */
+template <typename Matter, typename Close>
+void forEachRun(int nz, Matter matter, Close close)
+{
+	int run_start = -1, last = -2;
+	for (int iz = 0; iz < nz; ++iz)
+	{
+		if (!matter(iz)) continue;
+		if (iz > last + 2)
+		{
+			if (run_start >= 0) close(run_start, last);
+			run_start = iz;
+		}
+		last = iz;
+	}
+	if (run_start >= 0) close(run_start, last);
+}
+}  // namespace
+
+ColumnSurfaces SafetyAnalyzer::extractColumns(const CEvidenceVoxelMap& map)
+{
+	const auto& vg = map.geometry();
+	ColumnSurfaces out = emptyColumns(vg);
+	const float r = static_cast<float>(vg.resolution_m);
+	const auto H = EvidenceGrid::Horizontal;
+	for (int iy = 0; iy < vg.ny; ++iy)
+		for (int ix = 0; ix < vg.nx; ++ix)
+		{
+			auto& col = out.columns[out.geom.linear(ix, iy)];
+			forEachRun(
+				vg.nz, [&](int iz) { return map.isOccupiedAny(ix, iy, iz); },
+				[&](int lo, int top) {
+					const float zc = static_cast<float>(vg.centreZ(top));
+					float zt = zc;
+					if (map.isOccupied(H, ix, iy, top))
+					{
+						// Sub-cell height from the horizontal evidence of the top cell and its two neighbours.
+						double w = 0, wz = 0;
+						for (int iz = std::max(0, top - 1); iz <= std::min(vg.nz - 1, top + 1); ++iz)
+						{
+							const double e = map.evidence(H, ix, iy, iz);
+							w += e, wz += e * vg.centreZ(iz);
+						}
+						if (w > 0) zt = std::clamp(static_cast<float>(wz / w), zc - r / 2, zc + r / 2);
+					}
+					Surface s;
+					s.z_lo = static_cast<float>(vg.centreZ(lo)) - r / 2;
+					s.z_top = zt;
+					s.x = static_cast<float>(vg.centreX(ix)), s.y = static_cast<float>(vg.centreY(iy));
+					if (!col.empty()) col.back().gap_above = s.z_lo - col.back().z_top;
+					col.push_back(s);
+				});
+		}
+	return out;
+}
+
+ColumnSurfaces SafetyAnalyzer::extractColumns(const CLogOddsVoxelMap& map)
+{
+	const auto& vg = map.geometry();
+	ColumnSurfaces out = emptyColumns(vg);
 	const float r = static_cast<float>(vg.resolution_m);
 	for (int iy = 0; iy < vg.ny; ++iy)
 		for (int ix = 0; ix < vg.nx; ++ix)
 		{
 			auto& col = out.columns[out.geom.linear(ix, iy)];
-			int run_start = -1, last = -2;
-			auto close = [&](int top) {
-				const auto p = map.voxelPoint(ix, iy, top);
-				const float zt = std::clamp(p.z, static_cast<float>(vg.centreZ(top)) - r / 2, static_cast<float>(vg.centreZ(top)) + r / 2);
-				Surface s;
-				s.z_lo = static_cast<float>(vg.centreZ(run_start)) - r / 2;
-				s.z_top = zt;
-				s.x = p.x, s.y = p.y;
-				if (!col.empty()) col.back().gap_above = s.z_lo - col.back().z_top;
-				col.push_back(s);
-			};
-			for (int iz = 0; iz < vg.nz; ++iz)
-			{
-				if (!map.isOccupied(ix, iy, iz)) continue;
-				if (iz > last + 2)	// a gap of two or more free voxels starts a new run
-				{
-					if (run_start >= 0) close(last);
-					run_start = iz;
-				}
-				last = iz;
-			}
-			if (run_start >= 0) close(last);
+			forEachRun(
+				vg.nz, [&](int iz) { return map.isOccupied(ix, iy, iz); },
+				[&](int lo, int top) {
+					const auto p = map.voxelPoint(ix, iy, top);
+					const float zt = std::clamp(p.z, static_cast<float>(vg.centreZ(top)) - r / 2, static_cast<float>(vg.centreZ(top)) + r / 2);
+					Surface s;
+					s.z_lo = static_cast<float>(vg.centreZ(lo)) - r / 2;
+					s.z_top = zt;
+					s.x = p.x, s.y = p.y;
+					if (!col.empty()) col.back().gap_above = s.z_lo - col.back().z_top;
+					col.push_back(s);
+				});
 		}
 	return out;
 }

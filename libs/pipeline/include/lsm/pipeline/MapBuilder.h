@@ -85,7 +85,7 @@ class MapBuilder
 		int first_frame = 0;  //!< stereo frames before this are skipped
 		int last_frame = -1;  //!< and from this on (-1 = to the end)
 		/** How the window's labels are made: "analysis" (the 2009 segmentation/planes/reachability,
-		 * [safety]; cs only) or "projection" (the 2008 §VI height-band rules, [safety_ss]); empty =
+		 * [safety]; on the voxel map for cs, on the evidence grids for ss) or "projection" (the 2008 §VI height-band rules, [safety_ss]); empty =
 		 * the method's own (cs: analysis, ss: projection). */
 		std::string safety_rules;
 		int safety_every_n = 1;	 //!< run the safety analysis every n-th frame (and at the end)

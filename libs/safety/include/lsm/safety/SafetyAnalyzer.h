@@ -26,6 +26,7 @@
 namespace lsm
 {
 class CLogOddsVoxelMap;
+class CEvidenceVoxelMap;
 }
 
 namespace lsm::safety
@@ -78,6 +79,12 @@ class SafetyAnalyzer
 
 	/** Step 1: the surfaces of every column of the map's occupied voxels. */
 	static ColumnSurfaces extractColumns(const CLogOddsVoxelMap& map);
+	/** Step 1 on the two evidence grids of segmentation stereo: a cell occupied in either grid is
+	 * matter (runs as above). A run's top height is the horizontal-evidence-weighted mean of the
+	 * centres of its top cell and the cells just below and above it, clamped to the top cell (a
+	 * plane on a cell boundary, split between two cells, gets the boundary's height); a top cell
+	 * with vertical evidence only gets its centre; x, y are the cell centre. */
+	static ColumnSurfaces extractColumns(const CEvidenceVoxelMap& map);
 	/** Steps 2-4 for a robot standing at (x, y) on ground at height z_ground. */
 	SafetyAnalysis analyze(const ColumnSurfaces& cols, double robot_x, double robot_y, double z_ground = 0.0) const;
 };
