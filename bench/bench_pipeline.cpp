@@ -9,7 +9,7 @@
 //  prefetch  - as lsm-build: a PrefetchingSource reads the rawlog and decodes the PNGs of the next
 //              frames on a background thread;
 //  disk      - a plain RawlogSource: the PNGs are decoded by MapBuilder's own background task
-//              while the frame waits for its pose; what the frame still waits for is `image_wait`;
+//              while the frame waits for its pose; what the frame still waits for is `prepare_wait` (images, rectification and disparity run in a background job);
 //  preloaded - every image is decoded (forceLoad) before the timed run: the frame time without PNG
 //              decoding, as for a live camera.
 //
@@ -34,7 +34,7 @@ constexpr int kFrames = 60;
 /** Stages in pipeline order; any other stage the StageTimer reports is appended. */
 std::vector<std::string> orderedStages(const lsm::pipeline::StageTimer& t)
 {
-	std::vector<std::string> out = {"image_wait", "rectify", "disparity", "points", "voxel_insert", "safety", "frame_total"};
+	std::vector<std::string> out = {"prepare_wait", "image_load", "rectify", "disparity", "points", "voxel_insert", "safety", "frame_total"};
 	const auto have = t.stages();
 	out.erase(std::remove_if(out.begin(), out.end(), [&](const std::string& s) { return std::find(have.begin(), have.end(), s) == have.end(); }), out.end());
 	for (const auto& s : have)

@@ -111,10 +111,13 @@ TEST_F(LsmBuildApp, ReportCountsEveryFrameWithTimingsAndPoseError)
 		EXPECT_LE(t["p95_ms"].get<double>(), t["max_ms"].get<double>());
 		std::cout << "[ timing ] " << s << ": median " << t["median_ms"] << " ms, p95 " << t["p95_ms"] << " ms\n";
 	}
-	// Per frame, the stages add up to no more than the frame's total.
+	// Per frame, the stages of the frame's own thread add up to no more than the frame's total
+	// (decoding, rectification and disparity run in a background job; prepare_wait is what of it
+	// the frame still waited for).
 	double parts = 0;
-	for (const auto& s : {"rectify", "disparity", "points", "voxel_insert"}) parts += j["timing"][s]["mean_ms"].get<double>();
+	for (const auto& s : {"prepare_wait", "points", "voxel_insert"}) parts += j["timing"][s]["mean_ms"].get<double>();
 	EXPECT_LE(parts, j["timing"]["frame_total"]["mean_ms"].get<double>());
+	EXPECT_LE(j["timing"]["prepare_wait"]["mean_ms"].get<double>(), j["timing"]["disparity"]["mean_ms"].get<double>() + j["timing"]["rectify"]["mean_ms"].get<double>() + j["timing"]["image_load"]["mean_ms"].get<double>() + 5.0);
 	// Ground truth was given: metrics and the pose error.
 	ASSERT_TRUE(j.contains("metrics"));
 	for (const std::string k : {"tp_pct", "fp_pct", "tn_pct", "fn_pct", "pr_pct", "rc_pct", "coverage_pct"})

@@ -76,6 +76,9 @@ LiveRunner::LiveRunner(const std::string& ini_path, const std::vector<std::array
 	std::string pipeline_path;
 	cfg_ = mergeConfig(ini_path, overrides, pipeline_path);
 	p_.loadFromConfigFile(cfg_, "live");
+	// The runner paces frames itself (always the newest): no look-ahead queue in the map builder.
+	cfg_.write("build", "lookahead_frames", 0);
+	cfg_ = mrpt::config::CConfigFileMemory(cfg_.getContent());	// re-parse: trims MRPT's padded keys
 	mb_ = std::make_unique<pipeline::MapBuilder>(cfg_);
 	for (const auto& sec : sensorSections())
 	{

@@ -34,7 +34,7 @@ std::optional<std::string> wrappedConfigError(const std::exception& e)
 
 void MapBuilder::Parameters::loadFromConfigFile(const mrpt::config::CConfigFileBase& cfg, const std::string& section)
 {
-	requireKnownKeys(cfg, section, {"method", "safety_rules", "stereo_label", "first_frame", "last_frame", "safety_every_n", "pose_wait_s", "window_ahead_m"});
+	requireKnownKeys(cfg, section, {"method", "safety_rules", "stereo_label", "first_frame", "last_frame", "safety_every_n", "pose_wait_s", "window_ahead_m", "lookahead_frames"});
 	LSM_LOAD_PARAM(method);
 	LSM_LOAD_PARAM(safety_rules);
 	LSM_LOAD_PARAM(stereo_label);
@@ -43,6 +43,7 @@ void MapBuilder::Parameters::loadFromConfigFile(const mrpt::config::CConfigFileB
 	LSM_LOAD_PARAM(safety_every_n);
 	LSM_LOAD_PARAM(pose_wait_s);
 	LSM_LOAD_PARAM(window_ahead_m);
+	LSM_LOAD_PARAM(lookahead_frames);
 	if (method != "cs" && method != "ss" && method != "md" && method != "cs+md" && method != "ss+md")
 		throwConfigError(section, "method", "unknown method '" + method + "' (available: cs, ss, md, cs+md, ss+md)");
 	if (safety_rules.empty()) safety_rules = method.rfind("ss", 0) == 0 ? "projection" : "analysis";
@@ -53,6 +54,7 @@ void MapBuilder::Parameters::loadFromConfigFile(const mrpt::config::CConfigFileB
 	requireInRange(section, "safety_every_n", safety_every_n, 1, 1000);
 	requireInRange(section, "pose_wait_s", pose_wait_s, 0.0, 60.0);
 	requireInRange(section, "window_ahead_m", window_ahead_m, -100.0, 100.0);
+	requireInRange(section, "lookahead_frames", lookahead_frames, 0, 8);
 }
 
 void MapBuilder::Parameters::saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const
@@ -64,6 +66,7 @@ void MapBuilder::Parameters::saveToConfigFile(mrpt::config::CConfigFileBase& c, 
 	MRPT_SAVE_CONFIG_VAR_COMMENT(last_frame, "stop before this stereo frame (-1 = end)");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(safety_every_n, "safety analysis every n-th frame");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(pose_wait_s, "how long a frame waits for pose data [s]");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(lookahead_frames, "frames queued behind a frame before it is processed (overlap)");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(window_ahead_m, "local window centre ahead of the robot [m]");
 }
 
@@ -149,11 +152,12 @@ void MapBuilder::process(const mrpt::obs::CObservation::Ptr& obs)
 		if (!p_.stereo_label.empty() && st->sensorLabel != p_.stereo_label) return;
 		const int frame = stereo_seen_++;
 		if (frame < p_.first_frame || (p_.last_frame >= 0 && frame >= p_.last_frame)) return;
-		auto loaded = std::async(std::launch::async, [st] {
-						  st->imageLeft.forceLoad();
-						  if (st->hasImageRight) st->imageRight.forceLoad();
-					  }).share();
-		pending_.push_back({st, frame, mrpt::Clock::toDouble(st->timestamp), loaded});
+		const auto prev = last_job_;
+		last_job_ = std::async(std::launch::async, [this, st, prev] {
+						if (prev.valid()) prev.wait();	// one frame at a time through the rectifier and matcher
+						return prepareFrame(st);
+					}).share();
+		pending_.push_back({st, frame, mrpt::Clock::toDouble(st->timestamp), last_job_});
 	}
 	flushPending(false);
 }
@@ -169,6 +173,8 @@ void MapBuilder::flushPending(bool final)
 {
 	while (!pending_.empty())
 	{
+		// Look-ahead: the next frames' background jobs run while this one is processed.
+		if (!final && pending_.size() <= static_cast<size_t>(p_.lookahead_frames)) return;
 		const Pending f = pending_.front();
 		const auto& traj = pose_->trajectory();
 		const bool later_data = !traj.empty() && traj.back().t >= f.t;
@@ -180,7 +186,7 @@ void MapBuilder::flushPending(bool final)
 		const auto pose = pose_->poseAt(f.t);
 		if (!pose)
 		{
-			if (f.loaded.valid()) f.loaded.wait();
+			if (f.prepared.valid()) f.prepared.wait();
 			++frames_no_pose_;
 			continue;
 		}

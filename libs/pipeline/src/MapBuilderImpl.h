@@ -16,6 +16,16 @@
 
 namespace lsm::pipeline
 {
+/** What the background job of a stereo frame prepares (MapBuilder::prepareFrame). */
+struct MapBuilder::Prepared
+{
+	stereo::RectifiedStereoPair pair;
+	cv::Mat disparity;	//!< empty for md alone
+	cv::Mat kinds;	//!< ss: the plane kind mask of this frame
+	stereo::SegmentationStereo::StepTimes ss_times;
+	double image_ms = 0, rectify_ms = 0, disparity_ms = 0;
+};
+
 struct MapBuilder::Impl
 {
 	mrpt::maps::CMultiMetricMap maps;  //!< holds the voxel map and the safety grid ([MetricMaps])

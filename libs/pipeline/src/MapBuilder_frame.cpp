@@ -1,6 +1,7 @@
 // MapBuilder: one stereo frame through the pipeline, the safety analysis, overlays.
 #include <mrpt/obs/CObservationStereoImages.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -18,23 +19,53 @@
 
 namespace lsm::pipeline
 {
+namespace
+{
+double msSince(std::chrono::steady_clock::time_point t0)
+{
+	return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+}  // namespace
+
+std::shared_ptr<MapBuilder::Prepared> MapBuilder::prepareFrame(const std::shared_ptr<mrpt::obs::CObservationStereoImages>& obs)
+{
+	// Runs on a background thread, one frame at a time (see last_job_); touches only the rectifier
+	// and the disparity method, which nothing else uses.
+	auto p = std::make_shared<Prepared>();
+	auto t0 = std::chrono::steady_clock::now();
+	obs->imageLeft.forceLoad();
+	if (obs->hasImageRight) obs->imageRight.forceLoad();
+	p->image_ms = msSince(t0);
+	t0 = std::chrono::steady_clock::now();
+	p->pair = impl_->rectifier.prepare(*obs);
+	p->rectify_ms = msSince(t0);
+	if (uses_stereo_)
+	{
+		t0 = std::chrono::steady_clock::now();
+		impl_->disparity->setRig(p->pair.rig);	// ss: world planes in the robot frame
+		impl_->disparity->compute(p->pair.left, p->pair.right, p->disparity);
+		p->disparity_ms = msSince(t0);
+		if (impl_->ss) p->ss_times = impl_->ss->lastTimes(), p->kinds = impl_->ss->planeKindMask().clone();
+	}
+	return p;
+}
+
 void MapBuilder::processFrame(const Pending& f, const mrpt::poses::CPose3D& T)
 {
 	StageTimer::Scope total(timer_, "frame_total");
-	stereo::RectifiedStereoPair pair;
+	std::shared_ptr<Prepared> prep;
 	try
 	{
-		{
-			StageTimer::Scope s(timer_, "image_wait");	// decoding overlaps the wait for the pose
-			if (f.loaded.valid()) f.loaded.get();
-		}
-		StageTimer::Scope s(timer_, "rectify");
-		pair = impl_->rectifier.prepare(*f.obs);
+		StageTimer::Scope s(timer_, "prepare_wait");  // what the background job did not hide
+		prep = f.prepared.get();
 	}
 	catch (const std::exception& e)
 	{
 		throw FrameError("stereo frame " + std::to_string(f.frame) + ": " + e.what());
 	}
+	timer_.add("image_load", prep->image_ms);
+	timer_.add("rectify", prep->rectify_ms);
+	const auto& pair = prep->pair;
 	if (uses_md_)
 	{
 		StageTimer::Scope s(timer_, "motion");
@@ -49,7 +80,7 @@ void MapBuilder::processFrame(const Pending& f, const mrpt::poses::CPose3D& T)
 		timer_.add("md_feature_match", r.timings.feature_match_ms);
 	}
 	stereo::StereoPoints pts;
-	if (uses_stereo_) stereoFrame(pair, T, pts);
+	if (uses_stereo_) stereoFrame(*prep, T, pts);
 	frame_poses_.push_back({f.t, T});
 	last_pose_ = T;
 	last_frame_ = f.frame;
@@ -60,26 +91,23 @@ void MapBuilder::processFrame(const Pending& f, const mrpt::poses::CPose3D& T)
 	if (on_frame_) on_frame_(f.frame, f.t, T);
 }
 
-void MapBuilder::stereoFrame(const stereo::RectifiedStereoPair& pair, const mrpt::poses::CPose3D& T, stereo::StereoPoints& pts)
+void MapBuilder::stereoFrame(const Prepared& prep, const mrpt::poses::CPose3D& T, stereo::StereoPoints& pts)
 {
-	cv::Mat disparity;
-	{
-		StageTimer::Scope s(timer_, "disparity");
-		impl_->disparity->setRig(pair.rig);	 // ss: world planes in the robot frame
-		impl_->disparity->compute(pair.left, pair.right, disparity);
-	}
+	const cv::Mat& disparity = prep.disparity;
+	const auto& pair = prep.pair;
+	timer_.add("disparity", prep.disparity_ms);
 	sum_valid_ += static_cast<double>(cv::countNonZero(disparity >= 0)) / std::max<size_t>(1, disparity.total());
 	{
 		StageTimer::Scope s(timer_, "points");
 		impl_->to_points->computeInMap(disparity, pair.rig, T, pts);
 	}
-	if (impl_->ss) recordSsTimes();
+	if (impl_->ss) recordSsTimes(prep);
 	const double cx = T.x() + std::cos(T.yaw()) * p_.window_ahead_m, cy = T.y() + std::sin(T.yaw()) * p_.window_ahead_m;
 	if (uses_ss_)
 	{
 		StageTimer::Scope s(timer_, "evidence_insert");
 		// Plane kind of each point's pixel (SS output): 1 horizontal, 2 vertical (CEvidenceVoxelMap codes).
-		const cv::Mat& kind = impl_->ss->planeKindMask();
+		const cv::Mat& kind = prep.kinds;
 		auto& kinds = impl_->kinds;
 		kinds.resize(pts.pixels.size());
 		for (size_t i = 0; i < pts.pixels.size(); ++i) kinds[i] = kind.empty() ? 0 : kind.ptr<uint8_t>()[pts.pixels[i]];
@@ -95,9 +123,9 @@ void MapBuilder::stereoFrame(const stereo::RectifiedStereoPair& pair, const mrpt
 	sum_points_ += static_cast<double>(pts.size());
 }
 
-void MapBuilder::recordSsTimes()
+void MapBuilder::recordSsTimes(const Prepared& prep)
 {
-	const auto& t = impl_->ss->lastTimes();
+	const auto& t = prep.ss_times;
 	timer_.add("ss_segmentation", t.segmentation_ms);
 	timer_.add("ss_initial_disparity", t.initial_disparity_ms);
 	timer_.add("ss_segments", t.segments_ms);

@@ -12,7 +12,9 @@
  *     (segmentation, planes, reachability) on the voxel map for cs, the 2008 §VI projection rules
  *     on the evidence grids for ss.
  * Stereo frames wait until the pose source has data at or after their timestamp, so poses are
- * interpolated, never guessed; meanwhile a background task decodes the frame's external images.
+ * interpolated, never guessed; meanwhile a background task decodes the frame's external images,
+ * rectifies the pair and computes its disparity (none of which needs the pose), one frame after the
+ * other, so on two cores frame k's disparity overlaps frame k-1's voxel insertion and safety stage.
  * Per-stage timings are kept. Not thread-safe (one thread calls process()).
  *
  * Configuration (one .ini, e.g. config/build-cs.ini): [build], [pose] (+ its sections),
@@ -90,6 +92,11 @@ class MapBuilder
 		std::string safety_rules;
 		int safety_every_n = 1;	 //!< run the safety analysis every n-th frame (and at the end)
 		double pose_wait_s = 1.0;  //!< a frame waits this long for later pose data, then is dropped [s]
+		/** A frame is processed only once this many later stereo frames are queued (or at the end), so
+		 * their background jobs (decoding, rectification, disparity) overlap its voxel insertion and
+		 * safety stage. Labels keep the frame's own index; the map is this many frames behind the
+		 * newest image. 0 = process as soon as the pose is known. [0, 8] */
+		int lookahead_frames = 1;
 		double window_ahead_m = 2.5;  //!< the local window's centre lies this far ahead of the robot [m]
 
 		void loadFromConfigFile(const mrpt::config::CConfigFileBase& cfg, const std::string& section) override;
@@ -147,18 +154,20 @@ class MapBuilder
 	void writeOutputs(const std::string& dir) const;
 
    private:
+	struct Prepared;  //!< a frame's decoded, rectified pair and disparity (MapBuilderImpl.h)
 	struct Pending
 	{
 		std::shared_ptr<mrpt::obs::CObservationStereoImages> obs;
 		int frame;
 		double t;
-		std::shared_future<void> loaded;  //!< external images decoded in the background while the frame waits
+		std::shared_future<std::shared_ptr<Prepared>> prepared;	 //!< images, rectification, disparity, done in the background
 	};
 	void flushPending(bool final);
 	void processFrame(const Pending& f, const mrpt::poses::CPose3D& T_map_robot);
 	void runSafety(const mrpt::poses::CPose3D& T_map_robot, int frame);
-	void stereoFrame(const stereo::RectifiedStereoPair& pair, const mrpt::poses::CPose3D& T_map_robot, stereo::StereoPoints& pts);
-	void recordSsTimes();  //!< the SS steps of the last disparity as stages "ss_<step>"
+	std::shared_ptr<Prepared> prepareFrame(const std::shared_ptr<mrpt::obs::CObservationStereoImages>& obs);
+	void stereoFrame(const Prepared& prep, const mrpt::poses::CPose3D& T_map_robot, stereo::StereoPoints& pts);
+	void recordSsTimes(const Prepared& prep);  //!< the SS steps of the frame's disparity as stages "ss_<step>"
 	void writeOverlay(int frame, const cv::Mat& left_bgr, const std::vector<mrpt::math::TPoint3Df>& points_map, const std::vector<int32_t>& pixels) const;
 
 	struct Impl;
@@ -181,6 +190,9 @@ class MapBuilder
 	int last_frame_ = -1;  //!< stereo frame index of the last processed frame
 	double last_obs_t_ = 0, sum_valid_ = 0, sum_points_ = 0;
 	mrpt::poses::CPose3D last_pose_;
+	/** The newest frame's background job; each job waits for the one before (the rectifier and the
+	 * matcher serve one frame at a time). Last member: destroyed (joined) before everything it uses. */
+	std::shared_future<std::shared_ptr<Prepared>> last_job_;
 };
 
 }  // namespace lsm::pipeline
