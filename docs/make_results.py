@@ -113,7 +113,10 @@ print("""## Reading the numbers (CS, December 2026)
   street (reachable through the curb cut in the truth) come out ABOVE / BELOW_GROUND, and walls'
   feet and table undersides cost precision indoors. The motion cue finds the frontal drops it sees
   (localization about 0.05 m) and no lateral ones, as in the paper.
-- **Speed**: 10.6-13.3 frames/s median per frame with all stages (including PNG decoding of the
-  external images), below the 20 frames/s target; per-stage times are in each report.json and in
-  docs/BENCHMARKS.md.
+- **Speed**: the per-stage table above comes from the results run, which shared the 2 cores with
+  other jobs. On the idle machine (December 15, `lsm-build -r ramp.rawlog`, Release): cs 18.3
+  frames/s median (was 14.6 before the background disparity job with `lookahead_frames = 1`;
+  disparity 43, voxel insertion 28, safety 23 ms median, now overlapping), ss+md 11.5-13.9 frames/s
+  (SS 60-75 ms: segmentation 35-43 ms beside the 38-49 ms initial SGBM, costs 17-19 ms, graph cut
+  ~1 ms). Targets: cs 20 frames/s (not met), ss / ss+md 10 frames/s (met).
 """)
