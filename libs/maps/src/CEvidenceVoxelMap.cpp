@@ -8,6 +8,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "VoxelWindow.h"
 #include "lsm/core/Params.h"
 
 namespace lsm
@@ -18,24 +19,13 @@ CEvidenceVoxelMap::TMapDefinition::TMapDefinition() = default;
 
 void CEvidenceVoxelMap::TMapDefinition::loadFromConfigFile_map_specific(const mrpt::config::CConfigFileBase& cfg, const std::string& prefix)
 {
-	const std::string section = prefix + "_creationOpts";
-	requireKnownKeys(cfg, section, {"size_x_m", "size_y_m", "size_z_m", "z_min_m", "resolution_m"});
-	LSM_LOAD_PARAM(size_x_m);
-	LSM_LOAD_PARAM(size_y_m);
-	LSM_LOAD_PARAM(size_z_m);
-	LSM_LOAD_PARAM(z_min_m);
-	LSM_LOAD_PARAM(resolution_m);
-	requireInRange(section, "resolution_m", resolution_m, 0.005, 1.0);
-	requireInRange(section, "size_x_m", size_x_m, resolution_m, 200);
-	requireInRange(section, "size_y_m", size_y_m, resolution_m, 200);
-	requireInRange(section, "size_z_m", size_z_m, resolution_m, 50);
+	detail::loadVoxelWindow(cfg, prefix + "_creationOpts", size_x_m, size_y_m, size_z_m, z_min_m, resolution_m);
 	insertionOpts.loadFromConfigFile(cfg, prefix + "_insertOpts");
 }
 
 void CEvidenceVoxelMap::TMapDefinition::dumpToTextStream_map_specific(std::ostream& out) const
 {
-	out << "size_x_m = " << size_x_m << "\nsize_y_m = " << size_y_m << "\nsize_z_m = " << size_z_m << "\nz_min_m = " << z_min_m
-		<< "\nresolution_m = " << resolution_m << "\n";
+	detail::dumpVoxelWindow(out, size_x_m, size_y_m, size_z_m, z_min_m, resolution_m);
 	insertionOpts.dumpToTextStream(out);
 }
 
@@ -194,24 +184,10 @@ std::string CEvidenceVoxelMap::asString() const
 bool CEvidenceVoxelMap::recentre(double x, double y)
 {
 	auto& g = geom_;
-	const int sx = static_cast<int>(std::lround((x - (g.x0 + 0.5 * g.nx * g.resolution_m)) / g.resolution_m));
-	const int sy = static_cast<int>(std::lround((y - (g.y0 + 0.5 * g.ny * g.resolution_m)) / g.resolution_m));
-	if (std::abs(sx) < g.nx / 4 && std::abs(sy) < g.ny / 4) return false;
-	// New cell ix takes old cell ix + sx: rows are copied as whole runs.
-	const int x_lo = std::max(0, -sx), x_hi = std::min(g.nx, g.nx - sx);
-	for (std::vector<Cell>* grid : {&horizontal_, &vertical_})
-	{
-		std::vector<Cell> moved(g.count(), Cell{});
-		for (int iz = 0; iz < g.nz; ++iz)
-			for (int iy = 0; iy < g.ny; ++iy)
-			{
-				const int oy = iy + sy;
-				if (oy < 0 || oy >= g.ny || x_lo >= x_hi) continue;
-				const auto from = grid->begin() + static_cast<std::ptrdiff_t>(g.linear(x_lo + sx, oy, iz));
-				std::copy(from, from + (x_hi - x_lo), moved.begin() + static_cast<std::ptrdiff_t>(g.linear(x_lo, iy, iz)));
-			}
-		grid->swap(moved);
-	}
+	int sx = 0, sy = 0;
+	if (!detail::windowShift(g, x, y, sx, sy)) return false;
+	detail::shiftVoxels(horizontal_, g, sx, sy);
+	detail::shiftVoxels(vertical_, g, sx, sy);
 	g.x0 += sx * g.resolution_m;
 	g.y0 += sy * g.resolution_m;
 	return true;

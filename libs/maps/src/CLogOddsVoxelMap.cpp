@@ -8,6 +8,7 @@
 
 #include <cmath>
 
+#include "VoxelWindow.h"
 #include "lsm/core/Params.h"
 
 namespace lsm
@@ -18,24 +19,13 @@ CLogOddsVoxelMap::TMapDefinition::TMapDefinition() = default;
 
 void CLogOddsVoxelMap::TMapDefinition::loadFromConfigFile_map_specific(const mrpt::config::CConfigFileBase& cfg, const std::string& prefix)
 {
-	const std::string section = prefix + "_creationOpts";
-	requireKnownKeys(cfg, section, {"size_x_m", "size_y_m", "size_z_m", "z_min_m", "resolution_m"});
-	LSM_LOAD_PARAM(size_x_m);
-	LSM_LOAD_PARAM(size_y_m);
-	LSM_LOAD_PARAM(size_z_m);
-	LSM_LOAD_PARAM(z_min_m);
-	LSM_LOAD_PARAM(resolution_m);
-	requireInRange(section, "resolution_m", resolution_m, 0.005, 1.0);
-	requireInRange(section, "size_x_m", size_x_m, resolution_m, 200);
-	requireInRange(section, "size_y_m", size_y_m, resolution_m, 200);
-	requireInRange(section, "size_z_m", size_z_m, resolution_m, 50);
+	detail::loadVoxelWindow(cfg, prefix + "_creationOpts", size_x_m, size_y_m, size_z_m, z_min_m, resolution_m);
 	insertionOpts.loadFromConfigFile(cfg, prefix + "_insertOpts");
 }
 
 void CLogOddsVoxelMap::TMapDefinition::dumpToTextStream_map_specific(std::ostream& out) const
 {
-	out << "size_x_m = " << size_x_m << "\nsize_y_m = " << size_y_m << "\nsize_z_m = " << size_z_m << "\nz_min_m = " << z_min_m
-		<< "\nresolution_m = " << resolution_m << "\n";
+	detail::dumpVoxelWindow(out, size_x_m, size_y_m, size_z_m, z_min_m, resolution_m);
 	insertionOpts.dumpToTextStream(out);
 }
 

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "VoxelWindow.h"
 #include "lsm/maps/CLogOddsVoxelMap.h"
 
 namespace lsm
@@ -173,25 +174,13 @@ size_t CLogOddsVoxelMap::insertPointCloud(const std::vector<mrpt::math::TPoint3D
 bool CLogOddsVoxelMap::recentre(double x, double y)
 {
 	auto& g = geom_;
-	const int sx = static_cast<int>(std::lround((x - (g.x0 + 0.5 * g.nx * g.resolution_m)) / g.resolution_m));
-	const int sy = static_cast<int>(std::lround((y - (g.y0 + 0.5 * g.ny * g.resolution_m)) / g.resolution_m));
+	int sx = 0, sy = 0;
 	// Move only when the robot is more than a quarter window from the centre (amortized cost).
-	if (std::abs(sx) < g.nx / 4 && std::abs(sy) < g.ny / 4) return false;
-	const size_t n = g.count();
-	std::vector<int8_t> cells(n, 0), offsets(3 * n, 0);
-	std::vector<uint8_t> hits(n, 0);
-	std::vector<uint16_t> stamp(n, 0);
-	for (int iz = 0; iz < g.nz; ++iz)
-		for (int iy = 0; iy < g.ny; ++iy)
-			for (int ix = 0; ix < g.nx; ++ix)
-			{
-				const int ox = ix + sx, oy = iy + sy;
-				if (ox < 0 || oy < 0 || ox >= g.nx || oy >= g.ny) continue;
-				const size_t to = g.linear(ix, iy, iz), from = g.linear(ox, oy, iz);
-				cells[to] = cells_[from], hits[to] = hits_[from], stamp[to] = stamp_[from];
-				for (int a = 0; a < 3; ++a) offsets[3 * to + a] = offsets_[3 * from + a];
-			}
-	cells_.swap(cells), hits_.swap(hits), offsets_.swap(offsets), stamp_.swap(stamp);
+	if (!detail::windowShift(g, x, y, sx, sy)) return false;
+	detail::shiftVoxels(cells_, g, sx, sy);
+	detail::shiftVoxels(hits_, g, sx, sy);
+	detail::shiftVoxels(offsets_, g, sx, sy, 3);
+	detail::shiftVoxels(stamp_, g, sx, sy);
 	g.x0 += sx * g.resolution_m;
 	g.y0 += sy * g.resolution_m;
 	return true;

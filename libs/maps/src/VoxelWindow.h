@@ -1,0 +1,67 @@
+#pragma once
+// Private to libs/maps: what the local voxel windows (CLogOddsVoxelMap, CEvidenceVoxelMap) share —
+// their .ini creation block and the scrolling of a window that follows the robot.
+#include <mrpt/config/CConfigFileBase.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "lsm/core/Params.h"
+#include "lsm/maps/CLogOddsVoxelMap.h"	// VoxelGridGeometry
+
+namespace lsm::detail
+{
+/** The [<prefix>_creationOpts] keys of a voxel window, validated (ConfigError names section and key). */
+inline void loadVoxelWindow(const mrpt::config::CConfigFileBase& cfg, const std::string& section, double& size_x_m, double& size_y_m, double& size_z_m,
+							double& z_min_m, double& resolution_m)
+{
+	requireKnownKeys(cfg, section, {"size_x_m", "size_y_m", "size_z_m", "z_min_m", "resolution_m"});
+	LSM_LOAD_PARAM(size_x_m);
+	LSM_LOAD_PARAM(size_y_m);
+	LSM_LOAD_PARAM(size_z_m);
+	LSM_LOAD_PARAM(z_min_m);
+	LSM_LOAD_PARAM(resolution_m);
+	requireInRange(section, "resolution_m", resolution_m, 0.005, 1.0);
+	requireInRange(section, "size_x_m", size_x_m, resolution_m, 200);
+	requireInRange(section, "size_y_m", size_y_m, resolution_m, 200);
+	requireInRange(section, "size_z_m", size_z_m, resolution_m, 50);
+}
+
+inline void dumpVoxelWindow(std::ostream& out, double size_x_m, double size_y_m, double size_z_m, double z_min_m, double resolution_m)
+{
+	out << "size_x_m = " << size_x_m << "\nsize_y_m = " << size_y_m << "\nsize_z_m = " << size_z_m << "\nz_min_m = " << z_min_m
+		<< "\nresolution_m = " << resolution_m << "\n";
+}
+
+/** The whole-voxel shift (sx, sy) that brings (x, y) near the window's centre; false (no move) while
+ * the point is within a quarter window of it (amortized cost). */
+inline bool windowShift(const VoxelGridGeometry& g, double x, double y, int& sx, int& sy)
+{
+	sx = static_cast<int>(std::lround((x - (g.x0 + 0.5 * g.nx * g.resolution_m)) / g.resolution_m));
+	sy = static_cast<int>(std::lround((y - (g.y0 + 0.5 * g.ny * g.resolution_m)) / g.resolution_m));
+	return std::abs(sx) >= g.nx / 4 || std::abs(sy) >= g.ny / 4;
+}
+
+/** Moves one per-voxel array (`per_voxel` entries per voxel) by (sx, sy) voxels: new voxel ix takes
+ * old voxel ix + sx; voxels that come in start as `fill`. Rows are copied as whole runs. */
+template <typename T>
+void shiftVoxels(std::vector<T>& a, const VoxelGridGeometry& g, int sx, int sy, size_t per_voxel = 1, const T& fill = T{})
+{
+	std::vector<T> moved(a.size(), fill);
+	const int x_lo = std::max(0, -sx), x_hi = std::min(g.nx, g.nx - sx);
+	if (x_lo < x_hi)
+		for (int iz = 0; iz < g.nz; ++iz)
+			for (int iy = 0; iy < g.ny; ++iy)
+			{
+				const int oy = iy + sy;
+				if (oy < 0 || oy >= g.ny) continue;
+				const auto from = a.begin() + static_cast<std::ptrdiff_t>(per_voxel * g.linear(x_lo + sx, oy, iz));
+				std::copy(from, from + static_cast<std::ptrdiff_t>(per_voxel * (x_hi - x_lo)), moved.begin() + static_cast<std::ptrdiff_t>(per_voxel * g.linear(x_lo, iy, iz)));
+			}
+	a.swap(moved);
+}
+}  // namespace lsm::detail
