@@ -8,7 +8,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "VoxelWindow.h"
+#include "MapWindows.h"
 #include "lsm/core/Params.h"
 
 namespace lsm

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-#include "VoxelWindow.h"
+#include "MapWindows.h"
 #include "lsm/maps/CLogOddsVoxelMap.h"
 
 namespace lsm

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "MapWindows.h"
 #include "lsm/core/Params.h"
 
 namespace lsm
@@ -16,16 +17,7 @@ CMotionDropOffGrid::TMapDefinition::TMapDefinition() = default;
 
 void CMotionDropOffGrid::TMapDefinition::loadFromConfigFile_map_specific(const mrpt::config::CConfigFileBase& cfg, const std::string& prefix)
 {
-	const std::string section = prefix + "_creationOpts";
-	requireKnownKeys(cfg, section, {"resolution_m", "min_x", "max_x", "min_y", "max_y"});
-	LSM_LOAD_PARAM(resolution_m);
-	LSM_LOAD_PARAM(min_x);
-	LSM_LOAD_PARAM(max_x);
-	LSM_LOAD_PARAM(min_y);
-	LSM_LOAD_PARAM(max_y);
-	requireInRange(section, "resolution_m", resolution_m, 0.005, 2.0);
-	if (!(max_x > min_x)) throwConfigError(section, "max_x", "must be > min_x");
-	if (!(max_y > min_y)) throwConfigError(section, "max_y", "must be > min_y");
+	detail::loadGridExtent(cfg, prefix + "_creationOpts", resolution_m, min_x, max_x, min_y, max_y);
 	insertionOpts.loadFromConfigFile(cfg, prefix + "_insertOpts");
 }
 

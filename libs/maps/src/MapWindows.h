@@ -1,6 +1,7 @@
 #pragma once
-// Private to libs/maps: what the local voxel windows (CLogOddsVoxelMap, CEvidenceVoxelMap) share —
-// their .ini creation block and the scrolling of a window that follows the robot.
+// Private to libs/maps: what the maps share — the voxel windows (CLogOddsVoxelMap, CEvidenceVoxelMap)
+// their .ini creation block and the scrolling of a window that follows the robot; the growing 2D grids
+// (CSafetyGridMap, CMotionDropOffGrid) their extent block.
 #include <mrpt/config/CConfigFileBase.h>
 
 #include <algorithm>
@@ -29,6 +30,21 @@ inline void loadVoxelWindow(const mrpt::config::CConfigFileBase& cfg, const std:
 	requireInRange(section, "size_x_m", size_x_m, resolution_m, 200);
 	requireInRange(section, "size_y_m", size_y_m, resolution_m, 200);
 	requireInRange(section, "size_z_m", size_z_m, resolution_m, 50);
+}
+
+/** The [<prefix>_creationOpts] keys of a 2D grid that grows (CSafetyGridMap, CMotionDropOffGrid). */
+inline void loadGridExtent(const mrpt::config::CConfigFileBase& cfg, const std::string& section, double& resolution_m, double& min_x, double& max_x,
+						   double& min_y, double& max_y)
+{
+	requireKnownKeys(cfg, section, {"resolution_m", "min_x", "max_x", "min_y", "max_y"});
+	LSM_LOAD_PARAM(resolution_m);
+	LSM_LOAD_PARAM(min_x);
+	LSM_LOAD_PARAM(max_x);
+	LSM_LOAD_PARAM(min_y);
+	LSM_LOAD_PARAM(max_y);
+	requireInRange(section, "resolution_m", resolution_m, 0.005, 2.0);
+	if (!(max_x > min_x)) throwConfigError(section, "max_x", "must be > min_x");
+	if (!(max_y > min_y)) throwConfigError(section, "max_y", "must be > min_y");
 }
 
 inline void dumpVoxelWindow(std::ostream& out, double size_x_m, double size_y_m, double size_z_m, double z_min_m, double resolution_m)
