@@ -1,3 +1,4 @@
+#include "FiniteNumber.h"
 #include "lsm/importer/PoseFiles.h"
 
 #include <mrpt/math/CMatrixFixed.h>
@@ -29,19 +30,9 @@ std::vector<std::pair<int, std::vector<double>>> dataLines(const std::string& pa
 		std::vector<double> v;
 		for (std::string w; ls >> w;)
 		{
-			size_t used = 0;
-			double d = NAN;
-			try
-			{
-				d = std::stod(w, &used);
-			}
-			catch (const std::exception&)
-			{
-				used = 0;
-			}
-			if (used != w.size() || !std::isfinite(d))
-				throw std::runtime_error(what + " '" + path + "' line " + std::to_string(n) + ": '" + w + "' is not a finite number");
-			v.push_back(d);
+			const auto d = detail::finiteNumber(w);
+			if (!d) throw std::runtime_error(what + " '" + path + "' line " + std::to_string(n) + ": '" + w + "' is not a finite number");
+			v.push_back(*d);
 		}
 		out.emplace_back(n, std::move(v));
 	}

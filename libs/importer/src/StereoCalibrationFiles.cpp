@@ -1,3 +1,4 @@
+#include "FiniteNumber.h"
 #include "lsm/importer/StereoCalibrationFiles.h"
 
 #include <mrpt/containers/yaml.h>
@@ -47,18 +48,9 @@ std::vector<double> numbers(const std::string& text, size_t n, const std::string
 	std::vector<double> v;
 	for (std::string w; in >> w;)
 	{
-		size_t used = 0;
-		double d = NAN;
-		try
-		{
-			d = std::stod(w, &used);
-		}
-		catch (const std::exception&)
-		{
-			used = 0;
-		}
-		if (used != w.size() || !std::isfinite(d)) fail(file, "key '" + key + "': '" + w + "' is not a finite number");
-		v.push_back(d);
+		const auto d = detail::finiteNumber(w);
+		if (!d) fail(file, "key '" + key + "': '" + w + "' is not a finite number");
+		v.push_back(*d);
 	}
 	if (v.size() != n) fail(file, "key '" + key + "': expected " + std::to_string(n) + " numbers, found " + std::to_string(v.size()));
 	return v;
