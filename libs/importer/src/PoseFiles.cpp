@@ -1,5 +1,6 @@
-#include "FiniteNumber.h"
 #include "lsm/importer/PoseFiles.h"
+
+#include "FiniteNumber.h"
 
 #include <mrpt/math/CMatrixFixed.h>
 

@@ -1,5 +1,6 @@
-#include "FiniteNumber.h"
 #include "lsm/importer/StereoCalibrationFiles.h"
+
+#include "FiniteNumber.h"
 
 #include <mrpt/containers/yaml.h>
 
