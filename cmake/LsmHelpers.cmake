@@ -30,7 +30,9 @@ function(lsm_add_app name)
 endfunction()
 
 # lsm_add_test(<name> SOURCES ... DEPS ...): a GoogleTest binary registered with ctest.
-# Test data paths come from compile definitions, never from the working directory.
+# Test data paths come from compile definitions, never from the working directory. The Middlebury
+# pairs (2.5 MB, provenance in tests/shared/data/README.md) are a copy of ../shared/data kept in the
+# repository, so a clone anywhere runs every test.
 function(lsm_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;PROPERTIES" ${ARGN})
   add_executable(${name} ${ARG_SOURCES} ${PROJECT_SOURCE_DIR}/tests/test_main.cpp)
@@ -38,7 +40,7 @@ function(lsm_add_test name)
   target_compile_definitions(${name} PRIVATE
     LSM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     LSM_BINARY_DIR="${PROJECT_BINARY_DIR}"
-    LSM_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+    LSM_SHARED_DIR="${PROJECT_SOURCE_DIR}/tests/shared")
   lsm_apply_common_options(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ${ARG_PROPERTIES})
 endfunction()
