@@ -176,3 +176,57 @@ TEST(SafetyAnalyzer, FromTheVoxelMapEndToEnd)
 	EXPECT_EQ(a.map.labelAtPoint(0.5, 0.0), Label::Unknown);  // never seen
 }
 }  // namespace
+
+namespace
+{
+TEST(SafetyAnalyzer, NoisyStereoRampThroughTheVoxelMapKeepsItsSlope)
+{
+	// A camera 1 m high drives from x = 0 to 2 m towards an 8 deg ramp (x = 2.5..5.5, on level
+	// floor), 25 frames. Each point is displaced along its ray by stereo-like noise,
+	// sigma = 0.004 m x range^2 (1.6 cm at 2 m, 10 cm at 5 m): far views scatter a surface over
+	// several 5 cm voxels, near views are precise. The column heights must follow the ramp, not
+	// step in 5 cm terraces (which make every terrace level and the ramp unreachable).
+	const double k = std::tan(8.0 * M_PI / 180);
+	auto truth = [&](double x) { return x > 2.5 ? std::min(x - 2.5, 3.0) * k : 0.0; };
+	lsm::CLogOddsVoxelMap map;
+	map.recentre(3.5, 0.0);
+	std::mt19937 rng(7);
+	std::normal_distribution<double> unit(0.0, 1.0);
+	for (int f = 0; f < 25; ++f)
+	{
+		const mrpt::math::TPoint3D cam(2.0 * f / 24.0, 0.0, 1.0);
+		std::vector<mrpt::math::TPoint3Df> pts;
+		for (double x = cam.x + 1.0; x < 6.5; x += 0.025)
+			for (double y = -0.8; y < 0.8; y += 0.025)
+			{
+				const double z = truth(x), dx = x - cam.x, dy = y - cam.y, dz = z - cam.z;
+				const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
+				const double e = 0.004 * r * r * unit(rng) / r;
+				pts.push_back({static_cast<float>(x + e * dx), static_cast<float>(y + e * dy), static_cast<float>(z + e * dz)});
+			}
+		map.insertPointCloud(pts, cam);
+	}
+	const ColumnSurfaces cols = SafetyAnalyzer::extractColumns(map);
+	std::vector<double> err;
+	for (double x = 3.0; x < 5.2; x += 0.05)
+		for (double y = -0.5; y < 0.5; y += 0.05)
+		{
+			const auto c = cols.geom.cellOf(x, y);
+			ASSERT_TRUE(c.has_value());
+			const auto& col = cols.at(c->ix, c->iy);
+			ASSERT_FALSE(col.empty()) << "x = " << x << " y = " << y;
+			err.push_back(std::abs(col.back().z_top - truth(cols.geom.centreX(c->ix))));
+		}
+	std::nth_element(err.begin(), err.begin() + err.size() / 2, err.end());
+	EXPECT_LT(err[err.size() / 2], 0.012);	// terraces: median error ~ a quarter voxel (1.25 cm) and worse
+
+	SafetyAnalyzer an;
+	const auto a = an.analyze(cols, 2.0, 0.0, 0.0);
+	for (double x : {3.0, 4.0, 5.0})
+	{
+		EXPECT_EQ(a.map.labelAtPoint(x, 0.0), Label::Ground) << "x = " << x;
+		const auto c = a.map.geom.cellOf(x, 0.0);
+		EXPECT_NEAR(a.map.slope_deg[a.map.geom.linear(c->ix, c->iy)], 8.0, 2.0) << "x = " << x;
+	}
+}
+}  // namespace

@@ -112,7 +112,7 @@ void CLogOddsVoxelMap::internal_clear()
 {
 	const size_t n = geom_.count();
 	cells_.assign(n, 0);
-	hits_.assign(n, 0);
+	weights_.assign(n, 0);
 	offsets_.assign(3 * n, 0);
 	stamp_.assign(n, 0);
 	step_points_.clear();  // allocated by the first insertion that votes
@@ -150,7 +150,7 @@ size_t CLogOddsVoxelMap::countOccupied() const
 
 size_t CLogOddsVoxelMap::memoryBytes() const
 {
-	return cells_.size() + hits_.size() + offsets_.size() + stamp_.size() * sizeof(uint16_t) + step_points_.size() + step_pass_.size() * sizeof(uint16_t);
+	return cells_.size() + weights_.size() * sizeof(float) + offsets_.size() + stamp_.size() * sizeof(uint16_t) + step_points_.size() + step_pass_.size() * sizeof(uint16_t);
 }
 
 bool CLogOddsVoxelMap::isEmpty() const { return countOccupied() == 0; }

@@ -120,7 +120,8 @@ size_t CLogOddsVoxelMap::insertPointCloud(const std::vector<mrpt::math::TPoint3D
 	for (const auto& p : pts)
 	{
 		const double dx = p.x - s.x, dy = p.y - s.y, dz = p.z - s.z;
-		if (!std::isfinite(p.x) || dx * dx + dy * dy + dz * dz > max_r2) continue;
+		const double r2 = dx * dx + dy * dy + dz * dz;
+		if (!std::isfinite(p.x) || r2 > max_r2) continue;
 		const int ix = g.toIx(p.x), iy = g.toIy(p.y), iz = g.toIz(p.z);
 		if (!g.contains(ix, iy, iz)) continue;
 		const size_t v = g.linear(ix, iy, iz);
@@ -134,9 +135,12 @@ size_t CLogOddsVoxelMap::insertPointCloud(const std::vector<mrpt::math::TPoint3D
 			if (step_points_[v] < 255) ++step_points_[v];
 		}
 		if (first || !insertionOptions.decorrelate) hit_voxels.push_back(v), hit_idx.insert(hit_idx.end(), {ix, iy, iz});
-		// Running mean of the hit offsets (saturating weight keeps it adaptive).
-		const uint8_t w = hits_[v] = static_cast<uint8_t>(std::min(hits_[v] + 1, 16));
-		const float off[3] = {static_cast<float>((p.x - g.centreX(ix)) * k), static_cast<float>((p.y - g.centreY(iy)) * k),
+		// Precision-weighted running mean of the hit offsets: stereo depth noise grows with range^2,
+		// so a point's weight falls with range^4 (a near view of a surface outweighs the scatter of
+		// far ones).
+		const float pw = static_cast<float>(1.0 / std::max(r2 * r2, 1.0));
+		const float total = weights_[v] += pw;
+		const float w = total / pw;		const float off[3] = {static_cast<float>((p.x - g.centreX(ix)) * k), static_cast<float>((p.y - g.centreY(iy)) * k),
 							  static_cast<float>((p.z - g.centreZ(iz)) * k)};
 		for (int a = 0; a < 3; ++a)
 		{
@@ -178,7 +182,7 @@ bool CLogOddsVoxelMap::recentre(double x, double y)
 	// Move only when the robot is more than a quarter window from the centre (amortized cost).
 	if (!detail::windowShift(g, x, y, sx, sy)) return false;
 	detail::shiftVoxels(cells_, g, sx, sy);
-	detail::shiftVoxels(hits_, g, sx, sy);
+	detail::shiftVoxels(weights_, g, sx, sy);
 	detail::shiftVoxels(offsets_, g, sx, sy, 3);
 	detail::shiftVoxels(stamp_, g, sx, sy);
 	g.x0 += sx * g.resolution_m;

@@ -12,7 +12,7 @@
 
 namespace lsm
 {
-uint8_t CLogOddsVoxelMap::serializeGetVersion() const { return 2; }
+uint8_t CLogOddsVoxelMap::serializeGetVersion() const { return 3; }
 
 void CLogOddsVoxelMap::serializeTo(mrpt::serialization::CArchive& out) const
 {
@@ -21,22 +21,32 @@ void CLogOddsVoxelMap::serializeTo(mrpt::serialization::CArchive& out) const
 	out << o.hit_prob << o.miss_prob << o.clamp_min_prob << o.clamp_max_prob << o.occupied_prob << o.max_range_m << o.decorrelate;
 	out << o.free_margin_m << o.free_margin_rel;  // v1
 	out << o.vote_ratio;  // v2
-	out << cells_ << hits_ << offsets_;
+	out << cells_ << weights_ << offsets_;  // v3: float point weights (v0-v2: uint8 hit counts)
 	out << genericMapParams;
 }
 
 void CLogOddsVoxelMap::serializeFrom(mrpt::serialization::CArchive& in, uint8_t version)
 {
-	if (version > 2) MRPT_THROW_UNKNOWN_SERIALIZATION_VERSION(version);
+	if (version > 3) MRPT_THROW_UNKNOWN_SERIALIZATION_VERSION(version);
 	in >> geom_.nx >> geom_.ny >> geom_.nz >> geom_.resolution_m >> geom_.x0 >> geom_.y0 >> geom_.z0;
 	auto& o = insertionOptions;
 	in >> o.hit_prob >> o.miss_prob >> o.clamp_min_prob >> o.clamp_max_prob >> o.occupied_prob >> o.max_range_m >> o.decorrelate;
 	if (version >= 1) in >> o.free_margin_m >> o.free_margin_rel;
 	o.vote_ratio = 0.0;
 	if (version >= 2) in >> o.vote_ratio;
-	in >> cells_ >> hits_ >> offsets_;
+	in >> cells_;
+	if (version >= 3)
+		in >> weights_;
+	else
+	{
+		std::vector<uint8_t> hits;	// hit counts (at most 16): read as points at 2 m
+		in >> hits;
+		weights_.assign(hits.size(), 0.f);
+		for (size_t i = 0; i < hits.size(); ++i) weights_[i] = hits[i] / 16.f;
+	}
+	in >> offsets_;
 	in >> genericMapParams;
-	if (cells_.size() != geom_.count() || hits_.size() != geom_.count() || offsets_.size() != 3 * geom_.count())
+	if (cells_.size() != geom_.count() || weights_.size() != geom_.count() || offsets_.size() != 3 * geom_.count())
 		throw std::runtime_error("CLogOddsVoxelMap: serialized arrays do not match the grid size");
 	stamp_.assign(geom_.count(), 0);
 	step_points_.assign(geom_.count(), 0);

@@ -26,7 +26,7 @@ class Analysis
 	void label();
 	void dropEdges();
 	void removeSmallPatches(Label l, int min_cells);
-	int relabelComponents(const std::vector<int>& key);
+	int relabelComponents(const std::vector<int>& key, bool bound_level = false);
 
 	const ColumnSurfaces& cols_;
 	const SafetyAnalyzer::Parameters& p_;
@@ -35,6 +35,7 @@ class Analysis
 	std::vector<int> region_;  //!< region per cell, -1 = none
 	std::vector<Region> regions_;
 	std::map<std::pair<int, int>, std::vector<float>> boundary_steps_;	//!< region pair -> steps
+	std::map<std::pair<int, int>, std::vector<float>> plane_steps_;	 //!< region pair -> plane height differences at the boundary
 	std::vector<float> ref_;  //!< reference (nearest reachable) height per cell
 	SafetyAnalysis out_;
 };

@@ -9,6 +9,8 @@ namespace lsm::safety
 {
 namespace
 {
+constexpr int kSurfaceWindow = 2;  //!< voxels above and below a run's top voxel that give its surface height
+
 ColumnSurfaces emptyColumns(const VoxelGridGeometry& vg)
 {
 	ColumnSurfaces out;
@@ -90,7 +92,25 @@ ColumnSurfaces SafetyAnalyzer::extractColumns(const CLogOddsVoxelMap& map)
 				vg.nz, [&](int iz) { return map.isOccupied(ix, iy, iz); },
 				[&](int lo, int top) {
 					const auto p = map.voxelPoint(ix, iy, top);
-					const float zt = std::clamp(p.z, static_cast<float>(vg.centreZ(top)) - r / 2, static_cast<float>(vg.centreZ(top)) + r / 2);
+					// The surface height: the densest voxel of point weight around the top voxel
+					// (free or not), refined by the weighted mean of its and its neighbours' mean
+					// points; not the top voxel's own mean point. Stereo noise spreads a surface's
+					// points over several voxels, so one voxel's mean sits near its centre and a ramp
+					// becomes 5 cm terraces; the point weights (range^-4) let the near, precise views
+					// decide, and the densest voxel (not a mean over all) keeps a drop's lip sharp
+					// where far views mix the upper and lower surfaces in one column.
+					const int z0 = std::max(lo, top - kSurfaceWindow), z1 = std::min(vg.nz - 1, top + kSurfaceWindow);
+					int best = top;
+					for (int iz = z0; iz <= z1; ++iz)
+						if (map.pointWeight(ix, iy, iz) > map.pointWeight(ix, iy, best)) best = iz;
+					double w = 0, wz = 0;
+					for (int iz = std::max(z0, best - 1); iz <= std::min(z1, best + 1); ++iz)
+					{
+						const double e = map.pointWeight(ix, iy, iz);
+						w += e, wz += e * map.voxelPoint(ix, iy, iz).z;
+					}
+					const float zc = static_cast<float>(vg.centreZ(top));
+					const float zt = w > 0 ? std::clamp(static_cast<float>(wz / w), zc - 1.5f * r, zc + 0.5f * r) : p.z;
 					Surface s;
 					s.z_lo = static_cast<float>(vg.centreZ(lo)) - r / 2;
 					s.z_top = zt;

@@ -62,11 +62,19 @@ void Analysis::reachability(double rx, double ry, double z_ground)
 		if (std::abs(sum[r] / cnt[r] - z_ground) > p_.max_step_m + 0.02) continue;
 		regions_[r].reachable = true, q.push_back(static_cast<int>(r)), ++out_.start_regions;
 	}
+	// A boundary's step: the median cell-to-cell step along it, or, between two regions large
+	// enough for a reliable plane, the larger of that and the median difference of their planes at
+	// the boundary (a blurred lip has small cell steps, but the planes on both sides stay apart).
+	auto median = [](std::vector<float>& v) {
+		std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+		return v[v.size() / 2];
+	};
 	std::vector<std::vector<std::pair<int, float>>> adj(regions_.size());
 	for (auto& [key, steps] : boundary_steps_)
 	{
-		std::nth_element(steps.begin(), steps.begin() + steps.size() / 2, steps.end());
-		const float med = steps[steps.size() / 2];
+		float med = median(steps);
+		if (regions_[key.first].cells >= p_.min_propagate_cells && regions_[key.second].cells >= p_.min_propagate_cells)
+			med = std::max(med, median(plane_steps_[key]) - static_cast<float>(p_.plane_step_tolerance_m));
 		adj[key.first].emplace_back(key.second, med);
 		adj[key.second].emplace_back(key.first, med);
 	}

@@ -8,12 +8,13 @@ namespace lsm::safety
 void SafetyAnalyzer::Parameters::loadFromConfigFile(const mrpt::config::CConfigFileBase& cfg, const std::string& section)
 {
 	requireKnownKeys(cfg, section,
-					 {"robot_height_m", "clearance_margin_m", "max_step_m", "segment_step_m", "max_slope_deg", "slope_tolerance_deg", "level_slope_deg", "obstacle_min_height_m", "drop_min_m",
+					 {"robot_height_m", "clearance_margin_m", "max_step_m", "segment_step_m", "plane_step_tolerance_m", "max_slope_deg", "slope_tolerance_deg", "level_slope_deg", "obstacle_min_height_m", "drop_min_m",
 					  "drop_search_m", "ref_radius_m", "gap_bridge_m", "min_region_cells", "min_propagate_cells", "min_below_cells", "min_above_cells", "slope_window_cells", "start_radius_m"});
 	LSM_LOAD_PARAM(robot_height_m);
 	LSM_LOAD_PARAM(clearance_margin_m);
 	LSM_LOAD_PARAM(max_step_m);
 	LSM_LOAD_PARAM(segment_step_m);
+	LSM_LOAD_PARAM(plane_step_tolerance_m);
 	LSM_LOAD_PARAM(max_slope_deg);
 	LSM_LOAD_PARAM(slope_tolerance_deg);
 	LSM_LOAD_PARAM(level_slope_deg);
@@ -32,6 +33,7 @@ void SafetyAnalyzer::Parameters::loadFromConfigFile(const mrpt::config::CConfigF
 	requireInRange(section, "clearance_margin_m", clearance_margin_m, 0, 2);
 	requireInRange(section, "max_step_m", max_step_m, 0.001, 0.5);
 	requireInRange(section, "segment_step_m", segment_step_m, 0.001, 0.5);
+	requireInRange(section, "plane_step_tolerance_m", plane_step_tolerance_m, 0.0, 0.5);
 	requireInRange(section, "max_slope_deg", max_slope_deg, 0, 60);
 	requireInRange(section, "slope_tolerance_deg", slope_tolerance_deg, 0, 20);
 	requireInRange(section, "level_slope_deg", level_slope_deg, 0, max_slope_deg);
@@ -54,6 +56,7 @@ void SafetyAnalyzer::Parameters::saveToConfigFile(mrpt::config::CConfigFileBase&
 	MRPT_SAVE_CONFIG_VAR_COMMENT(clearance_margin_m, "clearance above robot height [m]");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(max_step_m, "largest traversable height step [m]");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(segment_step_m, "neighbours closer in height join one region [m]");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(plane_step_tolerance_m, "region planes may differ by max_step_m + this at a boundary [m]");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(max_slope_deg, "steepest traversable incline [deg]");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(slope_tolerance_deg, "fitted slope tolerance over max_slope_deg [deg]");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(level_slope_deg, "level ground below this slope [deg]");

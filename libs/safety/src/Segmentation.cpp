@@ -50,9 +50,12 @@ void Analysis::chooseSurfaces()
 		}
 }
 
-int Analysis::relabelComponents(const std::vector<int>& key)
+int Analysis::relabelComponents(const std::vector<int>& key, bool bound_level)
 {
 	// Connected components (4-neighbours) of cells with equal key, joined through steps <= segment_step_m.
+	// bound_level: a level component (key % 4 == 0) also keeps its cells within segment_step_m of its
+	// running mean height, so a chain of small steps (stereo's blurred lip of a drop) cannot join a
+	// lower level to the upper one; a gently tilted floor splits into bands that reachability rejoins.
 	std::vector<int> comp(g_.cellCount(), -1);
 	int n = 0;
 	for (int sy = 0; sy < g_.height; ++sy)
@@ -62,6 +65,9 @@ int Analysis::relabelComponents(const std::vector<int>& key)
 			if (std::isnan(h_[s]) || comp[s] >= 0) continue;
 			std::deque<std::pair<int, int>> q{{sx, sy}};
 			comp[s] = n;
+			const bool bounded = bound_level && key[s] % 4 == 0;
+			double sum_h = h_[s];
+			int cnt = 1;
 			while (!q.empty())
 			{
 				const auto [x, y] = q.front();
@@ -73,6 +79,8 @@ int Analysis::relabelComponents(const std::vector<int>& key)
 					if (!g_.contains(nx, ny)) continue;
 					const size_t nc = g_.linear(nx, ny);
 					if (comp[nc] >= 0 || std::isnan(h_[nc]) || key[nc] != key[c] || std::abs(h_[nc] - h_[c]) > p_.segment_step_m) continue;
+					if (bounded && std::abs(h_[nc] - sum_h / cnt) > p_.segment_step_m) continue;
+					sum_h += h_[nc], ++cnt;
 					comp[nc] = n;
 					q.emplace_back(nx, ny);
 				}
@@ -160,6 +168,6 @@ void Analysis::splitBySlope(const std::vector<float>& slope)
 	std::vector<int> key(g_.cellCount(), -1);
 	for (size_t c = 0; c < g_.cellCount(); ++c)
 		if (region_[c] >= 0) key[c] = region_[c] * 4 + (cls[c] < 0 ? 3 : cls[c]);
-	relabelComponents(key);
+	relabelComponents(key, true);
 }
 }  // namespace lsm::safety::detail

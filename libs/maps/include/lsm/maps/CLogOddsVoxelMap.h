@@ -3,7 +3,8 @@
  * The 2009 paper's 3D model: a fixed-size local log-odds voxel grid that follows the robot.
  *
  * Stores: one int8 log-odds per voxel (MRPT's CLogOddsGridMapLUT<int8_t> scale, 1/16 per unit),
- * the mean of the points that hit each voxel (sub-voxel offsets), and per-frame stamps.
+ * the precision-weighted mean of the points that hit each voxel (sub-voxel offsets; a point at
+ * range r weighs (1 m / r)^4, as stereo depth variance grows with r^4), and per-frame stamps.
  * Insertion (insertPointCloud, or insertObservation of a CObservationPointCloud): for each 3D point
  * a ray from the sensor: a hit increment at the end voxel, a miss decrement along the ray, both
  * clamped; only one point per voxel per time step counts (the paper's decorrelation rule), and a
@@ -87,6 +88,9 @@ class CLogOddsVoxelMap : public mrpt::maps::CMetricMap
 	bool isOccupied(int ix, int iy, int iz) const { return logOdds(ix, iy, iz) > occ_threshold_; }
 	/** Mean point of the hits of a voxel (its centre if it was never hit). */
 	mrpt::math::TPoint3Df voxelPoint(int ix, int iy, int iz) const;
+	/** Accumulated weight of the points that hit the voxel (0 = never hit): a point at range
+	 * r <= 1 m weighs 1, farther ones (1 m / r)^4. */
+	float pointWeight(int ix, int iy, int iz) const { return weights_[geom_.linear(ix, iy, iz)]; }
 	/** Calls fn(ix, iy, iz, point) for every occupied voxel, in index order. */
 	void forEachOccupied(const std::function<void(int, int, int, const mrpt::math::TPoint3Df&)>& fn) const;
 	size_t countOccupied() const;
@@ -126,7 +130,7 @@ class CLogOddsVoxelMap : public mrpt::maps::CMetricMap
 
 	VoxelGridGeometry geom_;
 	std::vector<int8_t> cells_;
-	std::vector<uint8_t> hits_;	 //!< hit count (saturating) for the mean point
+	std::vector<float> weights_;	 //!< accumulated point weight of the mean point
 	std::vector<int8_t> offsets_;  //!< 3 per voxel: mean hit offset from the centre, res/256 units
 	std::vector<uint16_t> stamp_;  //!< last time step that touched the voxel (hit or miss)
 	std::vector<uint8_t> step_points_;	//!< vote: points ending in the voxel in step stamp_ (0 = missed)

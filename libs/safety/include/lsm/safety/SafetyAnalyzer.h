@@ -58,6 +58,7 @@ class SafetyAnalyzer
 		double clearance_margin_m = 0.1;
 		double max_step_m = 0.03;  //!< traversable height step [m]
 		double segment_step_m = 0.04;  //!< neighbours closer in height join one region (stereo noise) [m]
+		double plane_step_tolerance_m = 0.02;  //!< two regions' planes may differ by max_step_m + this at their boundary [m]
 		double max_slope_deg = 10.0;  //!< traversable incline [deg]
 		double slope_tolerance_deg = 1.5;  //!< a fitted slope may exceed max_slope_deg by this (noise) [deg]
 		double level_slope_deg = 3.0;  //!< below this a surface is level ground
@@ -70,7 +71,7 @@ class SafetyAnalyzer
 		int min_propagate_cells = 25;  //!< smaller regions are reached but do not pass reachability on
 		int min_below_cells = 12;  //!< smaller BELOW_GROUND patches are noise (stereo outliers beyond the floor) -> UNKNOWN
 		int min_above_cells = 3;  //!< smaller ABOVE_GROUND patches are noise -> UNKNOWN
-		int slope_window_cells = 2;	 //!< half-size of the local slope window [cells]
+		int slope_window_cells = 4;	 //!< half-size of the local slope window [cells] (9 x 9 cells: stereo height noise)
 		double start_radius_m = 3.0;  //!< regions at the robot's height within this radius start reachability
 
 		void loadFromConfigFile(const mrpt::config::CConfigFileBase& cfg, const std::string& section) override;
