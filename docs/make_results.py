@@ -100,16 +100,19 @@ print("""## Reading the numbers (CS, December 2026)
 - **Precision** is the main shortfall. Three causes, in order of cells lost: (1) cells the cameras saw
   but the map never labelled (UNKNOWN counts as marked unsafe in the primary rule; compare the coverage
   row); (2) on sidewalk the street is reachable through the curb cut in the ground truth, but lsm does
-  not connect the noisy 1 m curb-cut ramp to both levels, so the street comes out BELOW_GROUND (PR 3 %);
+  not connect the 1 m curb-cut ramp to both levels (its slope is now right; why the street still
+  is not reached through it is not analysed yet), so the street comes out BELOW_GROUND (PR 3 %);
   (3) phantom obstacles from stereo mismatches near depth edges (table legs, pickets, the ramp's
   railing) that survive the 3-hit occupancy threshold.
-- **Ramps** are recognised as traversable but their fitted slope is off by about 7 deg: stereo height
-  noise breaks the ramp into small regions whose planes are poorly constrained.
+- **Ramps** are GROUND with the right slope since the column heights come from the densest
+  range-weighted points (ramp 0.3 deg, sidewalk's curb cut 0.4 deg off; the top voxel's mean gave
+  5 cm terraces, 7 deg off, and the ramp and its landing ABOVE_GROUND). The same change blurs a
+  drop's lip outwards by a cell or two, which costs auditorium's 12-13 cm drops recall (70 -> 63 %).
 - **Latency** (median frames from first sight to the first correct unsafe label) is long on scenes
   whose hazards are first seen far away (40-70 frames), short where they are seen close (4-9 frames).
 - **SS+MD** (segmentation stereo, evidence grids, §VI rules, motion cue fused): the plane-based
   depth is far cleaner than CS's per-pixel SGBM on the floor (ramp: PR 86 / RC 94 against CS's
-  59 / 99), but the §VI height bands have no reachability: the ramp's upper part and the sidewalk's
+  65 / 99), but the §VI height bands have no reachability: the ramp's upper part and the sidewalk's
   street (reachable through the curb cut in the truth) come out ABOVE / BELOW_GROUND, and walls'
   feet and table undersides cost precision indoors. The motion cue finds the frontal drops it sees
   (localization about 0.05 m) and no lateral ones, as in the paper.
