@@ -34,8 +34,12 @@ class Analysis
 	std::vector<float> h_;	//!< chosen (lowest traversable) surface height per cell, NaN = none
 	std::vector<int> region_;  //!< region per cell, -1 = none
 	std::vector<Region> regions_;
-	std::map<std::pair<int, int>, std::vector<float>> boundary_steps_;	//!< region pair -> steps
-	std::map<std::pair<int, int>, std::vector<float>> plane_steps_;	 //!< region pair -> plane height differences at the boundary
+	struct Boundary
+	{
+		std::vector<float> cell_steps;	//!< |h| differences of the cell pairs along the boundary
+		std::vector<float> plane_steps;	 //!< differences of the two regions' planes at those pairs
+	};
+	std::map<std::pair<int, int>, Boundary> boundaries_;  //!< region pair -> its boundary
 	std::vector<float> ref_;  //!< reference (nearest reachable) height per cell
 	SafetyAnalysis out_;
 };

@@ -70,11 +70,11 @@ void Analysis::reachability(double rx, double ry, double z_ground)
 		return v[v.size() / 2];
 	};
 	std::vector<std::vector<std::pair<int, float>>> adj(regions_.size());
-	for (auto& [key, steps] : boundary_steps_)
+	for (auto& [key, b] : boundaries_)
 	{
-		float med = median(steps);
+		float med = median(b.cell_steps);
 		if (regions_[key.first].cells >= p_.min_propagate_cells && regions_[key.second].cells >= p_.min_propagate_cells)
-			med = std::max(med, median(plane_steps_[key]) - static_cast<float>(p_.plane_step_tolerance_m));
+			med = std::max(med, median(b.plane_steps) - static_cast<float>(p_.plane_step_tolerance_m));
 		adj[key.first].emplace_back(key.second, med);
 		adj[key.second].emplace_back(key.first, med);
 	}

@@ -97,8 +97,7 @@ void Analysis::buildAdjacency()
 	// Steps between 4-neighbour cells of different regions, also across up to gap_bridge_m of
 	// unobserved cells (texture-less patches leave holes in stereo ground).
 	const int gap = static_cast<int>(std::lround(p_.gap_bridge_m / g_.resolution_m));
-	boundary_steps_.clear();
-	plane_steps_.clear();
+	boundaries_.clear();
 	auto plane = [&](int r, double x, double y) { return regions_[r].a * x + regions_[r].b * y + regions_[r].c; };
 	for (int y = 0; y < g_.height; ++y)
 		for (int x = 0; x < g_.width; ++x)
@@ -115,9 +114,10 @@ void Analysis::buildAdjacency()
 					if (region_[nc] != region_[c])
 					{
 						const auto key = std::minmax(region_[c], region_[nc]);
-						boundary_steps_[{key.first, key.second}].push_back(std::abs(h_[nc] - h_[c]));
+						auto& b = boundaries_[{key.first, key.second}];
+						b.cell_steps.push_back(std::abs(h_[nc] - h_[c]));
 						const double mx = 0.5 * (g_.centreX(x) + g_.centreX(nx)), my = 0.5 * (g_.centreY(y) + g_.centreY(ny));
-						plane_steps_[{key.first, key.second}].push_back(static_cast<float>(std::abs(plane(region_[c], mx, my) - plane(region_[nc], mx, my))));
+						b.plane_steps.push_back(static_cast<float>(std::abs(plane(region_[c], mx, my) - plane(region_[nc], mx, my))));
 					}
 					break;
 				}
