@@ -158,6 +158,27 @@ TEST(CLogOddsVoxelMap, ClampsAndBecomesOccupiedAfterRepeatedHits)
 	EXPECT_EQ(m.countOccupied(), 1u);
 }
 
+TEST(CLogOddsVoxelMap, RangeDependentHitScalesTheIncrementBeyondTheReferenceRange)
+{
+	// hit_prob 0.70 -> +14 LUT steps (1/16). With hit_range_ref_m = 2, a point at range r > 2 adds
+	// lround(14 * (2 / r)^2): at 4 m 3.5 -> 4, at 7.5 m 0.996 -> 1; at 1.5 m the full 14.
+	CLogOddsVoxelMap m;
+	m.insertionOptions.hit_range_ref_m = 2.0;
+	const auto& g = m.geometry();
+	// Voxel centres straight ahead of a sensor at the same height (the increment uses the centre's range).
+	const TPoint3D s(g.centreX(g.toIx(-4.0)), g.centreY(g.toIy(0.0)), g.centreZ(g.toIz(1.0)));
+	auto at = [&](double dx) { return TPoint3Df(static_cast<float>(s.x + dx), static_cast<float>(s.y), static_cast<float>(s.z)); };
+	m.insertPointCloud({at(1.5), at(4.0), at(7.5)}, s);
+	auto lo = [&](const TPoint3Df& p) { return m.logOdds(g.toIx(p.x), g.toIy(p.y), g.toIz(p.z)); };
+	EXPECT_EQ(lo(at(1.5)), 14);
+	EXPECT_EQ(lo(at(4.0)), 4);
+	EXPECT_EQ(lo(at(7.5)), 1);
+	// Off (the default): every hit adds 14.
+	CLogOddsVoxelMap plain;
+	plain.insertPointCloud({at(7.5)}, s);
+	EXPECT_EQ(plain.logOdds(g.toIx(at(7.5).x), g.toIy(at(7.5).y), g.toIz(at(7.5).z)), 14);
+}
+
 TEST(CLogOddsVoxelMap, IgnoresPointsBeyondMaxRangeAndOutsideTheGrid)
 {
 	CLogOddsVoxelMap m;
@@ -182,6 +203,7 @@ TEST(CLogOddsVoxelMap, SerializationRoundTrip)
 {
 	CLogOddsVoxelMap m(4.0, 3.0, 2.0, -0.5, 0.1);
 	m.insertionOptions.hit_prob = 0.8;
+	m.insertionOptions.hit_range_ref_m = 3.5;
 	m.insertPointCloud({{1.03f, 0.52f, 0.23f}, {-1.23f, 0.33f, 0.63f}}, TPoint3D(0, 0, 1.0));  // away from voxel faces
 	mrpt::io::CMemoryStream buf;
 	auto arch = mrpt::serialization::archiveFrom(buf);
@@ -192,6 +214,7 @@ TEST(CLogOddsVoxelMap, SerializationRoundTrip)
 	ASSERT_TRUE(back);
 	EXPECT_EQ(back->geometry().nx, m.geometry().nx);
 	EXPECT_DOUBLE_EQ(back->insertionOptions.hit_prob, 0.8);
+	EXPECT_DOUBLE_EQ(back->insertionOptions.hit_range_ref_m, 3.5);
 	EXPECT_EQ(voxelsWith(*back, 22).size(), 2u);  // the two hits: hit_prob 0.8 -> +22
 	for (int iz = 0; iz < m.geometry().nz; ++iz)
 		for (int iy = 0; iy < m.geometry().ny; ++iy)

@@ -118,6 +118,36 @@ TEST(SafetyAnalyzer, TwentyDegreeRampIsNotGround)
 	EXPECT_EQ(r.at(4.0, 1.0), Label::AboveGround);
 }
 
+Result analyzeWith(const Scene& s, double min_incline_length_m)
+{
+	SafetyAnalyzer an;
+	an.params.min_incline_length_m = min_incline_length_m;
+	return {an.analyze(makeColumns(s), 0.0, 0.0, 0.0)};
+}
+
+/** Floor at 0 up to x = 2, then down by `drop` over `length` (a plane), then level. */
+Scene slopeDown(double drop, double length)
+{
+	return [=](double x, double) { return floorAt(x < 2.0 ? 0.0 : x < 2.0 + length ? -(x - 2.0) * drop / length : -drop); };
+}
+
+TEST(SafetyAnalyzer, ShortSlopedStripIsABlurredStepNotARamp)
+{
+	// Stereo at range blurs a 0.11 m drop's lip into a 0.55 m strip of 11.3 deg (within
+	// max_slope_deg + slope_tolerance_deg = 11.5). Taken for a ramp, it would carry reachability
+	// down to the lower level; as a step (rise 0.11 m > max_step_m) it does not.
+	const auto off = analyzeWith(slopeDown(0.11, 0.55), 0.0);
+	ASSERT_EQ(off.at(3.5, 0.0), Label::Ground);	 // the rule off: the strip is a ramp
+	const auto r = analyzeWith(slopeDown(0.11, 0.55), 0.8);
+	EXPECT_EQ(r.at(3.5, 0.0), Label::BelowGround);
+	EXPECT_EQ(r.at(1.5, 0.0), Label::Ground);
+	// A real ramp of the same slope, 1.2 m long (a curb cut), stays traversable.
+	const auto ramp = analyzeWith(slopeDown(0.24, 1.2), 0.8);
+	EXPECT_EQ(ramp.at(2.6, 0.0), Label::Ground);
+	EXPECT_EQ(ramp.at(4.0, 0.0), Label::Ground);
+	EXPECT_NEAR(ramp.slopeAt(2.6, 0.0), 11.3, 1.0);
+}
+
 TEST(SafetyAnalyzer, TableOverhangIsAboveGround)
 {
 	const auto r = analyze([](double x, double y) {

@@ -125,6 +125,29 @@ TEST_P(CorrelationStereoTest, TextureFilterInvalidatesFlatRegion)
 	EXPECT_GT(roiStats(d, cv::Rect(40, 40, 100, kH - 80), 12.0, 0.5).correct, 0.9) << "texture elsewhere is kept";
 }
 
+TEST_P(CorrelationStereoTest, CorrelationFilterInvalidatesMatchesInIndependentNoise)
+{
+	// A textured scene shifted by 12 px, except a block where both views hold independent noise of
+	// the same strength (a blank sky under sensor noise): the texture filter cannot tell it from
+	// texture, but its matches do not correlate; the textured part keeps its disparity.
+	const auto pair = testdata::shiftedPair(testdata::randomTexture(kW + 12, kH, 1.5, 25.0, 7), kW, 12);
+	cv::Mat left = pair.left.clone(), right = pair.right.clone();
+	const cv::Rect noise(150, 80, 120, 120);
+	testdata::randomTexture(noise.width, noise.height, 0.0, 4.0, 21).copyTo(left(noise));
+	testdata::randomTexture(noise.width, noise.height, 0.0, 4.0, 22).copyTo(right(noise));
+	auto p = baseParams();
+	const cv::Rect inside(noise.x + 10, noise.y + 10, noise.width - 20, noise.height - 20);
+	const cv::Rect textured(60, 220, 280, 40);
+	const double off = roiStats(run(p, left, right), inside, 12.0).valid;
+	// SGBM carries disparities into the block (BM's own uniqueness test already rejects most).
+	if (GetParam() == Matcher::SGBM) EXPECT_GT(off, 0.05) << "the texture filter alone keeps matches in the noise";
+	p.min_correlation = 0.3;
+	const cv::Mat d = run(p, left, right);
+	EXPECT_LT(roiStats(d, inside, 12.0).valid, 0.05) << "without the filter: " << off;
+	EXPECT_GT(roiStats(d, textured, 12.0).valid, 0.9);
+	EXPECT_GT(roiStats(d, textured, 12.0).correct, 0.9);
+}
+
 TEST_P(CorrelationStereoTest, MultiscaleFillsLowTextureHoles)
 {
 	// Smooth low-contrast texture: its gradient is below min_texture at full resolution and above

@@ -42,7 +42,7 @@ IMPLEMENTS_SERIALIZABLE(CLogOddsVoxelMap, CMetricMap, lsm)
 
 void CLogOddsVoxelMap::TInsertionOptions::loadFromConfigFile(const mrpt::config::CConfigFileBase& cfg, const std::string& section)
 {
-	requireKnownKeys(cfg, section, {"hit_prob", "miss_prob", "clamp_min_prob", "clamp_max_prob", "occupied_prob", "max_range_m", "decorrelate", "free_margin_m", "free_margin_rel", "vote_ratio"});
+	requireKnownKeys(cfg, section, {"hit_prob", "miss_prob", "clamp_min_prob", "clamp_max_prob", "occupied_prob", "max_range_m", "decorrelate", "free_margin_m", "free_margin_rel", "vote_ratio", "hit_range_ref_m"});
 	LSM_LOAD_PARAM(hit_prob);
 	LSM_LOAD_PARAM(miss_prob);
 	LSM_LOAD_PARAM(clamp_min_prob);
@@ -53,6 +53,7 @@ void CLogOddsVoxelMap::TInsertionOptions::loadFromConfigFile(const mrpt::config:
 	LSM_LOAD_PARAM(free_margin_m);
 	LSM_LOAD_PARAM(free_margin_rel);
 	LSM_LOAD_PARAM(vote_ratio);
+	LSM_LOAD_PARAM(hit_range_ref_m);
 	requireInRange(section, "hit_prob", hit_prob, 0.51, 0.999);
 	requireInRange(section, "miss_prob", miss_prob, 0.001, 0.49);
 	requireInRange(section, "clamp_min_prob", clamp_min_prob, 0.001, 0.5);
@@ -62,6 +63,7 @@ void CLogOddsVoxelMap::TInsertionOptions::loadFromConfigFile(const mrpt::config:
 	requireInRange(section, "free_margin_m", free_margin_m, 0, 5);
 	requireInRange(section, "free_margin_rel", free_margin_rel, 0, 1);
 	requireInRange(section, "vote_ratio", vote_ratio, 0, 1000);
+	requireInRange(section, "hit_range_ref_m", hit_range_ref_m, 0, 1000);
 }
 
 void CLogOddsVoxelMap::TInsertionOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const
@@ -76,6 +78,7 @@ void CLogOddsVoxelMap::TInsertionOptions::saveToConfigFile(mrpt::config::CConfig
 	MRPT_SAVE_CONFIG_VAR_COMMENT(free_margin_m, "free space ends this far before a point [m]");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(free_margin_rel, "plus this fraction of the range");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(vote_ratio, "per-step vote: a hit voxel is missed when its rays carry > ratio x its points (0 = off)");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(hit_range_ref_m, "beyond this range a hit adds log-odds(hit_prob) * (ref / range)^2 (0 = off) [m]");
 }
 
 mrpt::maps::CLogOddsGridMapLUT<int8_t>& CLogOddsVoxelMap::lut()

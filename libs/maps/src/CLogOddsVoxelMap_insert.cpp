@@ -105,6 +105,14 @@ void CLogOddsVoxelMap::castMisses(const mrpt::math::TPoint3D& from, int ex, int 
 	}
 }
 
+int8_t CLogOddsVoxelMap::hitIncrement(double range_m) const
+{
+	const double ref = insertionOptions.hit_range_ref_m;
+	if (ref <= 0 || range_m <= ref) return hit_inc_;
+	const double q = ref / range_m;
+	return static_cast<int8_t>(std::max(1L, std::lround(hit_inc_ * q * q)));
+}
+
 size_t CLogOddsVoxelMap::insertPointCloud(const std::vector<mrpt::math::TPoint3Df>& pts, const mrpt::math::TPoint3D& s)
 {
 	updateThresholds();	 // insertionOptions may have been edited since the last step
@@ -116,6 +124,7 @@ size_t CLogOddsVoxelMap::insertPointCloud(const std::vector<mrpt::math::TPoint3D
 	if (vote && step_points_.size() != g.count()) step_points_.assign(g.count(), 0), step_pass_.assign(g.count(), 0);
 	std::vector<size_t> hit_voxels;
 	std::vector<int> hit_idx;
+	std::vector<int8_t> hit_inc;
 	hit_voxels.reserve(pts.size() / 4);
 	for (const auto& p : pts)
 	{
@@ -156,21 +165,23 @@ size_t CLogOddsVoxelMap::insertPointCloud(const std::vector<mrpt::math::TPoint3D
 		const double rx = g.centreX(ix) - s.x, ry = g.centreY(iy) - s.y, rz = g.centreZ(iz) - s.z;
 		const double range = std::sqrt(rx * rx + ry * ry + rz * rz);
 		const double margin = insertionOptions.free_margin_m + insertionOptions.free_margin_rel * range;
+		hit_inc.push_back(hitIncrement(range));
 		if (vote)
 			castMisses<true>(s, ix, iy, iz, margin, step_points_[hit_voxels[h]]);
 		else
 			castMisses<false>(s, ix, iy, iz, margin, 1);
 	}
 	const double ratio = insertionOptions.vote_ratio;
-	for (size_t v : hit_voxels)
+	for (size_t h = 0; h < hit_voxels.size(); ++h)
 	{
+		const size_t v = hit_voxels[h];
 		if (vote && step_pass_[v] > ratio * step_points_[v])
 		{
 			// Outvoted: more point weight passed through than ended here in this step.
 			cells_[v] = static_cast<int8_t>(std::max<int>(clamp_min_, cells_[v] - miss_dec_));
 			continue;
 		}
-		cells_[v] = static_cast<int8_t>(std::min<int>(clamp_max_, cells_[v] + hit_inc_));
+		cells_[v] = static_cast<int8_t>(std::min<int>(clamp_max_, cells_[v] + hit_inc[h]));
 	}
 	return hit_voxels.size();
 }

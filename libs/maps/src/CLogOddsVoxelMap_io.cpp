@@ -12,7 +12,7 @@
 
 namespace lsm
 {
-uint8_t CLogOddsVoxelMap::serializeGetVersion() const { return 3; }
+uint8_t CLogOddsVoxelMap::serializeGetVersion() const { return 4; }
 
 void CLogOddsVoxelMap::serializeTo(mrpt::serialization::CArchive& out) const
 {
@@ -22,12 +22,13 @@ void CLogOddsVoxelMap::serializeTo(mrpt::serialization::CArchive& out) const
 	out << o.free_margin_m << o.free_margin_rel;  // v1
 	out << o.vote_ratio;  // v2
 	out << cells_ << weights_ << offsets_;  // v3: float point weights (v0-v2: uint8 hit counts)
+	out << o.hit_range_ref_m;  // v4
 	out << genericMapParams;
 }
 
 void CLogOddsVoxelMap::serializeFrom(mrpt::serialization::CArchive& in, uint8_t version)
 {
-	if (version > 3) MRPT_THROW_UNKNOWN_SERIALIZATION_VERSION(version);
+	if (version > 4) MRPT_THROW_UNKNOWN_SERIALIZATION_VERSION(version);
 	in >> geom_.nx >> geom_.ny >> geom_.nz >> geom_.resolution_m >> geom_.x0 >> geom_.y0 >> geom_.z0;
 	auto& o = insertionOptions;
 	in >> o.hit_prob >> o.miss_prob >> o.clamp_min_prob >> o.clamp_max_prob >> o.occupied_prob >> o.max_range_m >> o.decorrelate;
@@ -45,6 +46,8 @@ void CLogOddsVoxelMap::serializeFrom(mrpt::serialization::CArchive& in, uint8_t 
 		for (size_t i = 0; i < hits.size(); ++i) weights_[i] = hits[i] / 16.f;
 	}
 	in >> offsets_;
+	o.hit_range_ref_m = 0.0;
+	if (version >= 4) in >> o.hit_range_ref_m;
 	in >> genericMapParams;
 	if (cells_.size() != geom_.count() || weights_.size() != geom_.count() || offsets_.size() != 3 * geom_.count())
 		throw std::runtime_error("CLogOddsVoxelMap: serialized arrays do not match the grid size");

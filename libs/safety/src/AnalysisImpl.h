@@ -20,6 +20,7 @@ class Analysis
 	void splitBySlope(const std::vector<float>& slope);
 	void mergeSmallRegions();
 	void fitPlanes();
+	void markBlurredSteps();
 	void buildAdjacency();
 	void reachability(double rx, double ry, double z_ground);
 	void referenceHeights(double z_ground);

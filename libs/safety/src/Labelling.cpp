@@ -178,7 +178,7 @@ void Analysis::label()
 		else if (top)
 		{
 			const double dh = top->z_top - ref;
-			const bool steep = r >= 0 && !regions_[r].traversable;
+			const bool steep = r >= 0 && !regions_[r].traversable && !regions_[r].blurred_step;
 			// Raised beyond the level tolerance: ABOVE; lower than drop_min (the 2008 ground band):
 			// BELOW; in between: level ground cut off from the robot (or stereo noise at range).
 			l = dh > level_tol || (steep && dh >= -level_tol) ? Label::AboveGround : dh < -p_.drop_min_m ? Label::BelowGround : Label::Ground;

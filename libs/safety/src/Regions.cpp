@@ -90,6 +90,56 @@ void Analysis::fitPlanes()
 			sse[r] += e * e;
 		}
 	for (size_t r = 0; r < regions_.size(); ++r) regions_[r].rms_m = std::sqrt(sse[r] / std::max(1, regions_[r].cells));
+	markBlurredSteps();
+}
+
+void Analysis::markBlurredSteps()
+{
+	// An incline's length: the extent, along its own gradient (5th to 95th percentile, robust to a
+	// few stray cells), of the connected run of incline cells it belongs to (a ramp's ends form
+	// separate, gentler regions where the slope window straddles the knee, so one region alone is
+	// too short). A real ramp is long, while stereo turns the lip of a drop seen from afar into a
+	// strip a few cells wide with a slope of 5-12 deg that would otherwise carry reachability down
+	// to the lower level. A short run that rises more than a step is a step.
+	if (p_.min_incline_length_m <= 0) return;
+	auto incline = [&](int r) { return r >= 0 && regions_[r].traversable && regions_[r].slope_deg >= p_.level_slope_deg && regions_[r].cells >= 6; };
+	std::vector<int> run(g_.cellCount(), -1);
+	std::vector<std::vector<size_t>> runs;
+	for (size_t s = 0; s < g_.cellCount(); ++s)
+	{
+		if (run[s] >= 0 || !incline(region_[s])) continue;
+		const int id = static_cast<int>(runs.size());
+		runs.emplace_back(1, s);
+		run[s] = id;
+		for (size_t k = 0; k < runs[id].size(); ++k)
+		{
+			const size_t c = runs[id][k];
+			const int x = static_cast<int>(c % g_.width), y = static_cast<int>(c / g_.width);
+			for (int d = 0; d < 4; ++d)
+			{
+				if (!g_.contains(x + kDx[d], y + kDy[d])) continue;
+				const size_t nc = g_.linear(x + kDx[d], y + kDy[d]);
+				if (run[nc] < 0 && incline(region_[nc]) && std::abs(h_[nc] - h_[c]) <= p_.segment_step_m) run[nc] = id, runs[id].push_back(nc);
+			}
+		}
+	}
+	std::vector<int> run_of(regions_.size(), -1);
+	for (size_t c = 0; c < g_.cellCount(); ++c)
+		if (run[c] >= 0 && run_of[region_[c]] < 0) run_of[region_[c]] = run[c];
+	std::vector<float> along;
+	for (size_t r = 0; r < regions_.size(); ++r)
+	{
+		if (run_of[r] < 0) continue;
+		auto& R = regions_[r];
+		const double n = std::hypot(R.a, R.b);
+		along.clear();
+		for (size_t c : runs[run_of[r]])
+			along.push_back(static_cast<float>((R.a * g_.centreX(static_cast<int>(c % g_.width)) + R.b * g_.centreY(static_cast<int>(c / g_.width))) / n));
+		std::sort(along.begin(), along.end());
+		const double len = along[(along.size() * 95) / 100] - along[(along.size() * 5) / 100] + g_.resolution_m;
+		const double rise = std::tan(R.slope_deg * M_PI / 180) * len;
+		if (len < p_.min_incline_length_m && rise > p_.max_step_m) R.traversable = false, R.blurred_step = true;
+	}
 }
 
 void Analysis::buildAdjacency()

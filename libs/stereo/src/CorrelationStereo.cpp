@@ -91,6 +91,14 @@ void CorrelationStereo::computeFixedPoint(const cv::Mat& left, const cv::Mat& ri
 	match(in_left_, in_right_, p_.pad_left_border, disparity16);
 	if (p_.lr_check == "full") applyLeftRightCheck(disparity16);
 	if (p_.min_texture > 0) detail::textureFilter(grey_left_, p_.blockSize(matcher_), p_.min_texture, disparity16, invalidFixedPoint());
+	if (p_.min_correlation != 0)
+	{
+		if (in_right_.type() == CV_8UC1) grey_right_ = in_right_;
+		else toGrey(right, grey_right_);
+		const int n = p_.correlation_window;
+		detail::correlationFilter(grey_left_, grey_right_, n, p_.min_correlation, n * n / 4, disparity16, static_cast<int16_t>(p_.min_disparity * 16),
+								  invalidFixedPoint());
+	}
 	if (coarse_) applyMultiscaleFill(left, right, disparity16);
 	if (p_.speckle_window_size > 0)
 		cv::filterSpeckles(disparity16, invalidFixedPoint(), p_.speckle_window_size, std::lround(16 * p_.speckle_range_px), speckle_buf_);

@@ -30,7 +30,7 @@ int roundUpTo16(int v) { return (v + 15) / 16 * 16; }
 void CorrelationStereo::Parameters::loadFromConfigFile(const mrpt::config::CConfigFileBase& cfg, const std::string& section)
 {
 	requireKnownKeys(cfg, section,
-					 {"method", "num_disparities", "min_disparity", "uniqueness_ratio", "lr_check", "lr_max_diff_px", "min_texture",
+					 {"method", "num_disparities", "min_disparity", "uniqueness_ratio", "lr_check", "lr_max_diff_px", "min_texture", "min_correlation", "correlation_window",
 					  "speckle_window_size", "speckle_range_px", "multiscale", "pad_left_border", "bm_block_size", "bm_pre_filter_cap", "bm_texture_threshold",
 					  "sgbm_block_size", "sgbm_mode", "sgbm_p1", "sgbm_p2", "sgbm_pre_filter_cap", "sgbm_use_color"});
 	LSM_LOAD_PARAM(num_disparities);
@@ -39,6 +39,8 @@ void CorrelationStereo::Parameters::loadFromConfigFile(const mrpt::config::CConf
 	LSM_LOAD_PARAM(lr_check);
 	LSM_LOAD_PARAM(lr_max_diff_px);
 	LSM_LOAD_PARAM(min_texture);
+	LSM_LOAD_PARAM(min_correlation);
+	LSM_LOAD_PARAM(correlation_window);
 	LSM_LOAD_PARAM(speckle_window_size);
 	LSM_LOAD_PARAM(speckle_range_px);
 	LSM_LOAD_PARAM(multiscale);
@@ -64,6 +66,9 @@ void CorrelationStereo::Parameters::validate(const std::string& section) const
 	requireOneOf(section, "lr_check", lr_check, {"none", "fast", "full"});
 	requireInRange(section, "lr_max_diff_px", lr_max_diff_px, 0, 16);
 	requireInRange(section, "min_texture", min_texture, 0, 255);
+	requireInRange(section, "min_correlation", min_correlation, -1, 1);
+	requireInRange(section, "correlation_window", correlation_window, 3, 51);
+	requireOdd(section, "correlation_window", correlation_window);
 	requireInRange(section, "speckle_window_size", speckle_window_size, 0, 100000);
 	requireInRange(section, "speckle_range_px", speckle_range_px, 0, 64);
 	requireInRange(section, "bm_block_size", bm_block_size, 5, 51);
@@ -89,6 +94,8 @@ void CorrelationStereo::Parameters::saveToConfigFile(mrpt::config::CConfigFileBa
 	MRPT_SAVE_CONFIG_VAR_COMMENT(lr_check, "left-right check: none | fast (OpenCV disp12MaxDiff) | full (second match)");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(lr_max_diff_px, "largest |dL - dR| kept [px], [0, 16]");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(min_texture, "min mean |dI/dx| over the block [grey levels/px]; 0 = off");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(min_correlation, "min ZNCC of a match over correlation_window, [-1, 1]; 0 = off");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(correlation_window, "match confidence window [px], odd, [3, 51]");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(speckle_window_size, "largest speckle region removed [px]; 0 = off");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(speckle_range_px, "disparity step separating speckle regions [px]");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(multiscale, "fill invalid pixels from a half-resolution match");

@@ -60,6 +60,63 @@ void textureFilter(const cv::Mat& grey, int block, double min_texture, cv::Mat& 
 	else invalidateBelow<int32_t>(sum, minSum, disp16, invalid16);
 }
 
+void correlationFilter(const cv::Mat& grey_left, const cv::Mat& grey_right, int window, double min_zncc, int min_support, cv::Mat& disp16, int16_t min16,
+					   int16_t invalid16)
+{
+	CV_Assert(grey_left.type() == CV_8UC1 && grey_right.type() == CV_8UC1 && disp16.type() == CV_16SC1);
+	CV_Assert(grey_left.size() == disp16.size() && grey_right.size() == disp16.size());
+	const int rows = disp16.rows, cols = disp16.cols;
+	// Masked window sums of m, m l, m w, m l^2, m w^2, m l w (l, w centred at 128 for float precision).
+	cv::Mat m(disp16.size(), CV_32F), l(disp16.size(), CV_32F), w(disp16.size(), CV_32F);
+	cv::Mat ll(disp16.size(), CV_32F), ww(disp16.size(), CV_32F), lw(disp16.size(), CV_32F);
+	cv::parallel_for_(cv::Range(0, rows), [&](const cv::Range& range) {
+		for (int r = range.start; r < range.end; ++r)
+		{
+			const int16_t* d = disp16.ptr<int16_t>(r);
+			const uint8_t* L = grey_left.ptr<uint8_t>(r);
+			const uint8_t* R = grey_right.ptr<uint8_t>(r);
+			float *pm = m.ptr<float>(r), *pl = l.ptr<float>(r), *pw = w.ptr<float>(r);
+			float *pll = ll.ptr<float>(r), *pww = ww.ptr<float>(r), *plw = lw.ptr<float>(r);
+			for (int c = 0; c < cols; ++c)
+			{
+				const float x = c - d[c] * (1.0f / 16.0f);
+				const int x0 = static_cast<int>(std::floor(x));
+				if (d[c] < min16 || x0 < 0 || x0 + 1 >= cols)
+				{
+					pm[c] = pl[c] = pw[c] = pll[c] = pww[c] = plw[c] = 0;
+					continue;
+				}
+				const float f = x - x0;
+				const float lv = L[c] - 128.0f, wv = (1 - f) * R[x0] + f * R[x0 + 1] - 128.0f;
+				pm[c] = 1, pl[c] = lv, pw[c] = wv, pll[c] = lv * lv, pww[c] = wv * wv, plw[c] = lv * wv;
+			}
+		}
+	});
+	const cv::Size k(window, window);
+	for (cv::Mat* a : {&m, &l, &w, &ll, &ww, &lw}) cv::boxFilter(*a, *a, CV_32F, k, cv::Point(-1, -1), false, cv::BORDER_CONSTANT);
+	cv::parallel_for_(cv::Range(0, rows), [&](const cv::Range& range) {
+		for (int r = range.start; r < range.end; ++r)
+		{
+			int16_t* d = disp16.ptr<int16_t>(r);
+			const float *pm = m.ptr<float>(r), *pl = l.ptr<float>(r), *pw = w.ptr<float>(r);
+			const float *pll = ll.ptr<float>(r), *pww = ww.ptr<float>(r), *plw = lw.ptr<float>(r);
+			for (int c = 0; c < cols; ++c)
+			{
+				if (d[c] < min16) continue;
+				const double n = pm[c];
+				if (n < min_support)
+				{
+					d[c] = invalid16;
+					continue;
+				}
+				const double vl = pll[c] - pl[c] * pl[c] / n, vw = pww[c] - pw[c] * pw[c] / n, cov = plw[c] - pl[c] * pw[c] / n;
+				const double den = vl * vw;
+				if (den <= 1e-6 * n * n || cov < min_zncc * std::sqrt(den)) d[c] = invalid16;
+			}
+		}
+	});
+}
+
 void fillFromHalfResolution(cv::Mat& disp16, const cv::Mat& coarse16, int16_t min16, int16_t coarse_min16)
 {
 	CV_Assert(disp16.type() == CV_16SC1 && coarse16.type() == CV_16SC1);

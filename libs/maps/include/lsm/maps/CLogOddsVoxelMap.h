@@ -72,6 +72,14 @@ class CLogOddsVoxelMap : public mrpt::maps::CMetricMap
 		 * front of every surface; with the plain rule each of them wins against the many rays
 		 * through it, and walls grow towards the camera. */
 		double vote_ratio = 0.0;
+		/** Range-dependent hit (0 = off: every hit adds log-odds(hit_prob)). Otherwise a point
+		 * farther than this adds log-odds(hit_prob) * (hit_range_ref_m / range)^2, at least one LUT
+		 * step: the 2009 paper's "increment by the likelihood of the voxel producing the range
+		 * point". Stereo depth error grows with range^2, so beyond the range where it exceeds about
+		 * one voxel a far point is that much less likely to fall in the voxel of its surface; a
+		 * surface seen from far needs proportionally more consistent views, and the smear of far
+		 * views (a drop's blurred lip) no longer outvotes the misses of near, precise views. [m] */
+		double hit_range_ref_m = 0.0;
 
 		void loadFromConfigFile(const mrpt::config::CConfigFileBase& cfg, const std::string& section) override;
 		void saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const override;
@@ -127,6 +135,8 @@ class CLogOddsVoxelMap : public mrpt::maps::CMetricMap
 	void updateThresholds();
 	template <bool Vote>
 	void castMisses(const mrpt::math::TPoint3D& from, int ex, int ey, int ez, double margin_m, uint16_t weight);
+	/** The log-odds increment of a hit at this range (insertionOptions.hit_range_ref_m). */
+	int8_t hitIncrement(double range_m) const;
 
 	VoxelGridGeometry geom_;
 	std::vector<int8_t> cells_;

@@ -23,6 +23,13 @@
  *     (s = 2), whose blank walls and floors otherwise fill with wrong SGBM disparities (measured:
  *     35 % of SGBM's estimates off by > 1 px without the filter, 9 % with it). On noise-free images
  *     (Middlebury) set it to 0: SGBM then matches smooth surfaces that the filter would remove;
+ *  3b. match confidence (`min_correlation`, 0 = off): a pixel is invalid when the zero-mean
+ *     normalized cross-correlation of the left image and the right image warped by the disparity
+ *     map, over the valid pixels of a `correlation_window` square, is below `min_correlation`
+ *     (or fewer than a quarter of the window is valid). Semi-global smoothing carries
+ *     disparities from an object's edge far into texture-less noise (sky beside a pole, a blank
+ *     wall); the two views' noise there is independent, so those pixels correlate near 0
+ *     (measured on the sidewalk scene, 15 px window: sky median 0.05, concrete 0.66, asphalt 0.68);
  *  4. multi-scale fill (`multiscale`): the pair is halved (cv::pyrDown), matched with the same chain
  *     at half resolution with half the disparity range (rounded up to a multiple of 16) and the same
  *     block size (so the block covers 4x the scene area, which succeeds where full resolution lacks
@@ -71,6 +78,8 @@ class CorrelationStereo : public DisparityAlgorithm
 		std::string lr_check = "fast";	//!< left-right check: none | fast | full
 		double lr_max_diff_px = 1.0;  //!< largest |dL - dR| kept by the left-right check [px], [0, 16]
 		double min_texture = 1.0;  //!< mean |dI/dx| over the block below which a pixel is invalid [grey levels/px], [0, 255]; 0 = off
+		double min_correlation = 0.0;  //!< smallest ZNCC of a pixel's match over correlation_window (step 3b), [-1, 1]; 0 = off
+		int correlation_window = 15;  //!< window of the match confidence [px], odd, [3, 51]
 		int speckle_window_size = 100;	//!< largest speckle region removed [px], [0, 100000]; 0 = off
 		double speckle_range_px = 1.0;	//!< disparity step that separates speckle regions [px], [0, 64]
 		bool multiscale = false;  //!< fill invalid pixels from a half-resolution match
@@ -126,7 +135,7 @@ class CorrelationStereo : public DisparityAlgorithm
 	Parameters p_;
 	cv::Ptr<cv::StereoMatcher> stereo_;
 	std::unique_ptr<CorrelationStereo> coarse_;	 //!< half-resolution level (multiscale)
-	cv::Mat grey_left_, in_left_, in_right_, flip_left_, flip_right_, disp_right_, speckle_buf_;
+	cv::Mat grey_left_, grey_right_, in_left_, in_right_, flip_left_, flip_right_, disp_right_, speckle_buf_;
 	cv::Mat pad_left_, pad_right_, pad_disp_;
 };
 
