@@ -148,6 +148,32 @@ TEST(SafetyAnalyzer, ShortSlopedStripIsABlurredStepNotARamp)
 	EXPECT_NEAR(ramp.slopeAt(2.6, 0.0), 11.3, 1.0);
 }
 
+TEST(SafetyAnalyzer, OnlyTheRegionTheRobotStandsOnStartsReachability)
+{
+	// A level 4.5 cm below the robot's floor begins 2.5 m ahead, inside the 3 m start radius and
+	// within the seed height tolerance (max_step_m + 0.02), behind a 4.5 cm step. Only the robot's
+	// own (larger) region seeds reachability, and the step keeps the lower level out of it.
+	const auto r = analyze([](double x, double) { return floorAt(x > 2.5 ? -0.045 : 0.0); });
+	EXPECT_EQ(r.a.start_regions, 1);
+	int lower = 0, upper = 0;
+	for (const auto& R : r.a.regions)
+	{
+		if (R.cells < 100) continue;
+		if (std::abs(R.c + 0.045) < 0.005)
+		{
+			++lower;
+			EXPECT_FALSE(R.reachable);
+		}
+		if (std::abs(R.c) < 0.005)
+		{
+			++upper;
+			EXPECT_TRUE(R.reachable);
+		}
+	}
+	EXPECT_EQ(lower, 1);
+	EXPECT_EQ(upper, 1);
+}
+
 TEST(SafetyAnalyzer, TableOverhangIsAboveGround)
 {
 	const auto r = analyze([](double x, double y) {

@@ -56,12 +56,18 @@ void Analysis::reachability(double rx, double ry, double z_ground)
 			sum[r] += h_[c], ++cnt[r];
 		}
 	std::deque<int> q;
+	// The robot stands on one region (the 2009 paper: "the robot's current located segment"): the
+	// one with the most cells near it among those at its height. Further seeds would let a region
+	// of a lower level whose blurred lip pulls its mean near the robot's height (auditorium: a
+	// seating floor 0.12 m down, mean -0.047 m within 3 m) start reachability on its own.
+	int seed = -1;
 	for (size_t r = 0; r < regions_.size(); ++r)
 	{
 		if (!regions_[r].traversable || cnt[r] < p_.min_region_cells) continue;
 		if (std::abs(sum[r] / cnt[r] - z_ground) > p_.max_step_m + 0.02) continue;
-		regions_[r].reachable = true, q.push_back(static_cast<int>(r)), ++out_.start_regions;
+		if (seed < 0 || cnt[r] > cnt[seed]) seed = static_cast<int>(r);
 	}
+	if (seed >= 0) regions_[seed].reachable = true, q.push_back(seed), ++out_.start_regions;
 	// A boundary's step: the median cell-to-cell step along it, or, between two regions large
 	// enough for a reliable plane, the larger of that and the median difference of their planes at
 	// the boundary (a blurred lip has small cell steps, but the planes on both sides stay apart).
