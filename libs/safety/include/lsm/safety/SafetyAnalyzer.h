@@ -77,7 +77,7 @@ class SafetyAnalyzer
 		int min_below_cells = 12;  //!< smaller BELOW_GROUND patches are noise (stereo outliers beyond the floor) -> UNKNOWN
 		int min_above_cells = 3;  //!< smaller ABOVE_GROUND patches are noise -> UNKNOWN
 		int slope_window_cells = 4;	 //!< half-size of the local slope window [cells] (9 x 9 cells: stereo height noise)
-		double start_radius_m = 3.0;  //!< regions at the robot's height within this radius start reachability
+		double start_radius_m = 3.0;  //!< reachability starts from the region with the most cells within this radius at the robot's height
 
 		void loadFromConfigFile(const mrpt::config::CConfigFileBase& cfg, const std::string& section) override;
 		void saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const override;
