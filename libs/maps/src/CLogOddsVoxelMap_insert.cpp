@@ -159,6 +159,7 @@ size_t CLogOddsVoxelMap::insertPointCloud(const std::vector<mrpt::math::TPoint3D
 			o = static_cast<int8_t>(q > 127 ? 127 : (q < -127 ? -127 : q));
 		}
 	}
+	hit_inc.reserve(hit_voxels.size());
 	for (size_t h = 0; h < hit_voxels.size(); ++h)
 	{
 		const int ix = hit_idx[3 * h], iy = hit_idx[3 * h + 1], iz = hit_idx[3 * h + 2];

@@ -40,9 +40,9 @@ struct Region
 	double rms_m = 0;  //!< residual of the fit
 	bool traversable = false;
 	bool reachable = false;
-	/** An incline shorter than min_incline_length_m along its gradient that rises more than
-	 * max_step_m across it: a step that stereo blurred into a slope; not traversable, and
-	 * labelled by its cells' heights (not as a steep obstacle). */
+	/** An incline whose connected run of incline cells is shorter than min_incline_length_m along
+	 * its gradient and rises more than max_step_m: a step that stereo blurred into a slope; not
+	 * traversable, and labelled by its cells' heights (not as a steep obstacle). */
 	bool blurred_step = false;
 };
 
@@ -66,7 +66,7 @@ class SafetyAnalyzer
 		double max_slope_deg = 10.0;  //!< traversable incline [deg]
 		double slope_tolerance_deg = 1.5;  //!< a fitted slope may exceed max_slope_deg by this (noise) [deg]
 		double level_slope_deg = 3.0;  //!< below this a surface is level ground
-		double min_incline_length_m = 0.8;  //!< shorter inclines rising > max_step_m are blurred steps (0 = off) [m]
+		double min_incline_length_m = 0.8;  //!< shorter runs of incline cells rising > max_step_m are blurred steps (0 = off) [m]
 		double obstacle_min_height_m = 0.10;
 		double drop_min_m = 0.10;
 		double drop_search_m = 0.6;	 //!< look this far across unobserved cells for a lower surface [m]
