@@ -5,6 +5,7 @@ lsm_add_library(motion
     src/MotionDropOffDetector.cpp
     src/MotionDropOffDetector_params.cpp
     src/MotionEdges.cpp
+    src/MotionDense.cpp
     src/MotionFeatures.cpp
     src/register.cpp
   PUBLIC_DEPS lsm::core lsm::stereo mrpt::poses mrpt::config opencv_core

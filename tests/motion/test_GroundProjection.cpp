@@ -91,4 +91,40 @@ TEST(GroundProjection, HomographyMapsGroundPointsBetweenTwoPoses)
 	EXPECT_NEAR(q->y, expected_v, 1e-3);
 	EXPECT_NEAR(q->x, 319.5, 1e-6);
 }
+TEST(GroundProjection, InfiniteHomographyMapsDirectionsAndLeavesTheGroundsParallax)
+{
+	const auto rig = simRig();
+	const CPose3D T1(0.3, -0.2, 0, 0.1, 0, 0), T2(0.1, 0.05, 0, -0.15, 0, 0);
+	const GroundCamera c1(rig, T1), c2(rig, T2);
+	const cv::Matx33d Hinf = infiniteHomography(c1, c2);
+	auto project = [&](const GroundCamera& c, double x, double y, double z) {
+		double lx, ly, lz;
+		c.T_map_cam.inverseComposePoint(x, y, z, lx, ly, lz);
+		return cv::Point2d(rig.fx * lx / lz + rig.cx, rig.fy * ly / lz + rig.cy);
+	};
+	// A point 1e7 m away in a few directions ahead: H_inf maps its pixel in camera 1 to camera 2.
+	for (const auto& [yaw, elev] : {std::pair{0.0, 0.0}, std::pair{0.3, 0.1}, std::pair{-0.25, -0.15}})
+	{
+		const double D = 1e7, x = D * std::cos(elev) * std::cos(yaw), y = D * std::cos(elev) * std::sin(yaw), z = D * std::sin(elev);
+		const auto q = applyHomography(Hinf, project(c1, x, y, z));
+		ASSERT_TRUE(q);
+		const auto p2 = project(c2, x, y, z);
+		EXPECT_NEAR(q->x, p2.x, 1e-3);
+		EXPECT_NEAR(q->y, p2.y, 1e-3);
+	}
+	// The camera turning about its own centre: ground and infinity move alike, no parallax. (The
+	// robot turning on the spot moves this rig's camera, which sits off the robot's origin.)
+	auto centred = rig;
+	centred.T_robot_cam = cameraPoseOnRobot(0, 0, 1.2, 0, 20 * M_PI / 180);
+	const GroundCamera a(centred, CPose3D(1, 1, 0, 0.2, 0, 0)), b(centred, CPose3D(1, 1, 0, 0.35, 0, 0));
+	const cv::Matx33d H = groundHomography(a, b), Hi = infiniteHomography(a, b);
+	for (const auto& px : {cv::Point2d(100, 400), cv::Point2d(320, 300), cv::Point2d(600, 450)})
+	{
+		const auto g = applyHomography(H, px), i = applyHomography(Hi, px);
+		ASSERT_TRUE(g && i);
+		EXPECT_NEAR(g->x, i->x, 1e-6);
+		EXPECT_NEAR(g->y, i->y, 1e-6);
+	}
+}
+
 }  // namespace lsm::motion

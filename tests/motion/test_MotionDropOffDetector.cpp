@@ -110,6 +110,7 @@ TEST(MotionDropOffDetector, PaperFormulaAndOrbVariantsSeparateStepAndLine)
 {
 	const test::SceneCamera step(test::dataFile("step_down.yaml")), line(test::dataFile("painted_line.yaml"));
 	Params paper;
+	paper.feature_type = "gftt";  // the paper's formula needs point features
 	paper.ground_compensation = false;	// delta_a = |da1m - da2m|, delta_b = |db1m - db2m|
 	const FrameResult rs = runPair(step, paper), rl = runPair(line, paper);
 	bool lip_occluding = false;
@@ -128,6 +129,95 @@ TEST(MotionDropOffDetector, PaperFormulaAndOrbVariantsSeparateStepAndLine)
 	bool lip_matched = false;
 	for (const auto& e : ro.edges) lip_matched |= nearX(e, kLipX, 0.05);
 	EXPECT_TRUE(lip_matched);
+}
+
+TEST(MotionDropOffDetector, CornerFeaturesAndDenseBandsBothMeasureATexturedStep)
+{
+	// The StepDown test runs the default (dense); the corner path must find the same parallax.
+	const test::SceneCamera cam(test::dataFile("step_down.yaml"));
+	Params p;
+	p.feature_type = "gftt";
+	const FrameResult r = runPair(cam, p);
+	const EdgeObservation* lip = nullptr;
+	for (const auto& e : r.edges)
+		if (nearX(e, kLipX, 0.05) && std::abs(e.ground_map.point1.y - e.ground_map.point2.y) > 2.0) lip = &e;
+	ASSERT_NE(lip, nullptr);
+	ASSERT_TRUE(lip->measured);
+	EXPECT_TRUE(lip->occluding) << "delta_ab " << lip->delta_ab_px;
+	const double v_lip = 0.5 * (lip->image_a.y + lip->image_b.y);
+	double expected = 0;
+	for (int dv = 7; dv <= 30; ++dv) expected += lowerPlaneParallax(cam.rig(), CPose3D(kGap, 0, 0, 0, 0, 0), CPose3D(), 320, v_lip - dv, kStepDepth) / 24;
+	EXPECT_NEAR(lip->delta_a_px, expected, 0.4);
+	EXPECT_NEAR(lip->delta_b_px, 0.0, 0.25);
+}
+
+TEST(MotionDropOffDetector, DenseBandsMeasureALipOnSurfacesTooSmoothForCorners)
+{
+	// The fence scene's path and parking lot: the Shi-Tomasi path finds too few corners to measure
+	// the lip at 3 m; the dense band alignment measures it and finds the lower surface's lag.
+	const test::SceneCamera cam(test::dataFile("step_down_smooth.yaml"));
+	auto lipOf = [](const FrameResult& r) -> const EdgeObservation* {
+		const EdgeObservation* lip = nullptr;
+		for (const auto& e : r.edges)
+			if (nearX(e, kLipX, 0.05) && std::abs(e.ground_map.point1.y - e.ground_map.point2.y) > 2.0) lip = &e;
+		return lip;
+	};
+	Params corners;
+	corners.feature_type = "gftt";
+	const FrameResult rc = runPair(cam, corners);
+	const EdgeObservation* lc = lipOf(rc);
+	ASSERT_NE(lc, nullptr) << "the lip edge itself is visible: it must be matched";
+	EXPECT_FALSE(lc->occluding);
+	EXPECT_LT(std::min(lc->matches_above, lc->matches_below), corners.min_feature_matches) << "corners were found after all: the scene no longer tests this";
+
+	const FrameResult rd = runPair(cam);  // defaults: dense
+	const EdgeObservation* ld = lipOf(rd);
+	ASSERT_NE(ld, nullptr);
+	ASSERT_TRUE(ld->measured);
+	EXPECT_TRUE(ld->occluding) << "delta_ab " << ld->delta_ab_px << " delta_b " << ld->delta_b_px << " below offset " << ld->below_offset_px << " parallax " << ld->ground_parallax_px;
+	const double v_lip = 0.5 * (ld->image_a.y + ld->image_b.y);
+	double expected = 0;
+	for (int dv = 7; dv <= 30; ++dv) expected += lowerPlaneParallax(cam.rig(), CPose3D(kGap, 0, 0, 0, 0, 0), CPose3D(), 320, v_lip - dv, kStepDepth) / 24;
+	EXPECT_NEAR(ld->delta_a_px, expected, 0.4);
+	EXPECT_NEAR(ld->delta_b_px, 0.0, 0.25);
+	for (const auto& e : rd.edges)
+	{
+		if (e.occluding) { EXPECT_TRUE(nearX(e, kLipX, 0.1)) << "false occluding edge at x " << e.ground_map.point1.x; }
+	}
+}
+
+TEST(MotionDropOffDetector, GroundParallaxIsTheTranslationsImageMotionAndGatesTheDecision)
+{
+	const test::SceneCamera cam(test::dataFile("step_down.yaml"));
+	const FrameResult r = runPair(cam);
+	const EdgeObservation* lip = nullptr;
+	for (const auto& e : r.edges)
+		if (nearX(e, kLipX, 0.05) && std::abs(e.ground_map.point1.y - e.ground_map.point2.y) > 2.0) lip = &e;
+	ASSERT_NE(lip, nullptr);
+	ASSERT_TRUE(lip->occluding);
+	// Same orientation in both frames (pure translation): the parallax is the ground point's own
+	// image motion, from projecting its map point with both cameras.
+	const GroundCamera c1(cam.rig(), CPose3D(kGap, 0, 0, 0, 0, 0)), c2(cam.rig(), CPose3D());
+	const cv::Point2d mid = 0.5 * (cv::Point2d(lip->image_a) + cv::Point2d(lip->image_b));
+	const auto g = c1.pixelToGround(mid.x, mid.y);
+	ASSERT_TRUE(g);
+	const auto p1 = c1.groundToPixel(g->x, g->y), p2 = c2.groundToPixel(g->x, g->y);
+	ASSERT_TRUE(p1 && p2);
+	const double expected = std::hypot(p2->x - p1->x, p2->y - p1->y);
+	EXPECT_GT(expected, 3.0);
+	// The midpoint of the matched overlap, not of the whole segment: allow a little.
+	EXPECT_NEAR(lip->ground_parallax_px, expected, 0.05 * expected);
+	// Above the lip's parallax, the same measurement decides nothing.
+	Params p;
+	p.min_ground_parallax_px = lip->ground_parallax_px * 1.5;
+	const FrameResult r2 = runPair(cam, p);
+	for (const auto& e : r2.edges) EXPECT_FALSE(e.occluding);
+	// A ratio above the measured delta_ab / parallax rejects the lip; the absolute threshold alone keeps it.
+	Params q;
+	q.delta_ab_parallax_ratio = 1.2 * lip->delta_ab_px / lip->ground_parallax_px;
+	bool kept = false;
+	for (const auto& e : runPair(cam, q).edges) kept |= e.occluding && nearX(e, kLipX, 0.05);
+	EXPECT_FALSE(kept);
 }
 
 TEST(MotionDropOffDetector, DefaultGapOfFiveFramesFindsTheStep)

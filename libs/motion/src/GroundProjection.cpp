@@ -31,6 +31,21 @@ std::optional<cv::Point2d> GroundCamera::groundToPixel(double x, double y) const
 
 cv::Matx33d groundHomography(const GroundCamera& from, const GroundCamera& to) { return to.G * from.G_inv; }
 
+cv::Matx33d infiniteHomography(const GroundCamera& from, const GroundCamera& to)
+{
+	const auto R1 = from.T_map_cam.getRotationMatrix(), R2 = to.T_map_cam.getRotationMatrix();
+	cv::Matx33d R;	// R_2^T R_1
+	for (int i = 0; i < 3; ++i)
+		for (int j = 0; j < 3; ++j)
+		{
+			double v = 0;
+			for (int k = 0; k < 3; ++k) v += R2(k, i) * R1(k, j);
+			R(i, j) = v;
+		}
+	const cv::Matx33d K1(from.fx, 0, from.cx, 0, from.fy, from.cy, 0, 0, 1), K2(to.fx, 0, to.cx, 0, to.fy, to.cy, 0, 0, 1);
+	return K2 * R * K1.inv();
+}
+
 std::optional<cv::Point2d> applyHomography(const cv::Matx33d& H, const cv::Point2d& p)
 {
 	const cv::Vec3d q = H * cv::Vec3d(p.x, p.y, 1.0);

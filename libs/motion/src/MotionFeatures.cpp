@@ -15,7 +15,7 @@ void computeBandFeatures(FrameData& f, cv::ORB* orb, const Params& p)
 {
 	f.keypoints.clear();
 	f.descriptors.release();
-	if (f.segments.empty()) return;
+	if (f.segments.empty() || p.feature_type == "dense") return;
 	cv::Mat mask = cv::Mat::zeros(f.grey.size(), CV_8UC1);
 	const float band = static_cast<float>(p.band_px), ext = static_cast<float>(p.feature_search_px);
 	for (const auto& s : f.segments)
@@ -191,9 +191,51 @@ std::optional<double> sideDelta(const std::vector<const Match*>& ms, const Segme
 }
 }  // namespace
 
+EdgeObservation edgeObservation(const FrameData& f1, const FrameData& f2, const Segment& e1, const Segment& e2, const EdgeMatch& m, const cv::Matx33d& H12)
+{
+	EdgeObservation o;
+	const cv::Point2d mid(e1.at(0.5f * (m.s0 + m.s1)));
+	const auto q = applyHomography(H12, mid), q_inf = applyHomography(infiniteHomography(f1.cam, f2.cam), mid);
+	if (q && q_inf) o.ground_parallax_px = std::hypot(q->x - q_inf->x, q->y - q_inf->y);
+	o.image_a = e1.a, o.image_b = e1.b, o.image2_a = e2.a, o.image2_b = e2.b;
+	o.ground_map = mrpt::math::TSegment2D(e1.ground_a, e1.ground_b);
+	o.edge_ncc = m.ncc;
+	return o;
+}
+
+void decideEdge(EdgeObservation& o, double da, double db, const FrameData& f1, const FrameData& f2, const Segment& e1, double ground_offset_px, const Params& p)
+{
+	o.measured = true;
+	if (p.ground_compensation)
+	{
+		// Approaching the edge (closer in I1 than in I2) reveals regions beyond it: +1; receding: -1.
+		const double mx = 0.5 * (e1.ground_a.x + e1.ground_b.x), my = 0.5 * (e1.ground_a.y + e1.ground_b.y);
+		const double d1 = std::hypot(mx - f1.T_map_robot.x(), my - f1.T_map_robot.y()), d2 = std::hypot(mx - f2.T_map_robot.x(), my - f2.T_map_robot.y());
+		const double approach = d1 < d2 ? 1.0 : -1.0;
+		o.delta_a_px = approach * da, o.delta_b_px = approach * db;
+	}
+	else
+		o.delta_a_px = da, o.delta_b_px = db;
+	o.delta_ab_px = o.delta_a_px - o.delta_b_px;
+	o.below_offset_px = db - ground_offset_px;
+	// A drop-off's lip and the surface below it in the image are ground: with ground compensation
+	// they must move as the frame's ground does (this rejects e.g. the top of a low wall, whose
+	// face below the edge moves faster than the ground and makes delta_b negative).
+	const double below = std::abs(o.below_offset_px);
+	const bool below_is_ground = !p.ground_compensation ||
+								 (below <= p.max_below_offset_px && (p.below_parallax_ratio <= 0 || below <= p.below_parallax_ratio * o.ground_parallax_px));
+	// The lower surface beyond a drop of height h lags the ground by about ground_parallax * h /
+	// (camera height + h), and a relative pose error leaves an error that grows with the parallax
+	// too: near edges, whose ground moves fast, need more; below min_ground_parallax_px the
+	// translation over the gap is too small to tell heights apart at all.
+	const double threshold = std::max(p.delta_ab_threshold_px, p.delta_ab_parallax_ratio * o.ground_parallax_px);
+	o.occluding = o.delta_ab_px > threshold && below_is_ground && o.ground_parallax_px >= p.min_ground_parallax_px;
+}
+
 std::vector<EdgeObservation> measureEdges(const FrameData& f1, const FrameData& f2, const cv::Matx33d& H12, const std::vector<EdgeMatch>& em,
 										  const Params& p, double& ground_offset_px)
 {
+	if (p.feature_type == "dense") return measureEdgesDense(f1, f2, H12, em, p, ground_offset_px);
 	ground_offset_px = 0;
 	const bool orb = p.feature_type == "orb";
 	std::vector<Match> matches;
@@ -243,44 +285,17 @@ std::vector<EdgeObservation> measureEdges(const FrameData& f1, const FrameData& 
 		ground_offset_px = all[all.size() / 2];
 	}
 	std::vector<EdgeObservation> out;
-	const double rx1 = f1.T_map_robot.x(), ry1 = f1.T_map_robot.y(), rx2 = f2.T_map_robot.x(), ry2 = f2.T_map_robot.y();
 	for (size_t k = 0; k < em.size(); ++k)
 	{
 		const Segment& e1 = f1.segments[em[k].i1];
 		const Segment& e2 = f2.segments[em[k].i2];
-		EdgeObservation o;
-		o.image_a = e1.a, o.image_b = e1.b, o.image2_a = e2.a, o.image2_b = e2.b;
-		o.ground_map = mrpt::math::TSegment2D(e1.ground_a, e1.ground_b);
-		o.edge_ncc = em[k].ncc;
+		EdgeObservation o = edgeObservation(f1, f2, e1, e2, em[k], H12);
 		o.matches_above = static_cast<int>(above[k].size());
 		o.matches_below = static_cast<int>(below[k].size());
-		o.measured = o.matches_above >= p.min_feature_matches && o.matches_below >= p.min_feature_matches;
-		std::optional<double> sa, sb;
-		if (o.measured)
+		if (o.matches_above >= p.min_feature_matches && o.matches_below >= p.min_feature_matches)
 		{
-			sa = sideDelta(above[k], e1, e2, H12, p);
-			sb = sideDelta(below[k], e1, e2, H12, p);
-			o.measured = sa && sb;
-		}
-		if (o.measured)
-		{
-			const double da = *sa, db = *sb;
-			if (p.ground_compensation)
-			{
-				// Approaching the edge (closer in I1 than in I2) reveals regions beyond it: +1; receding: -1.
-				const double mx = 0.5 * (e1.ground_a.x + e1.ground_b.x), my = 0.5 * (e1.ground_a.y + e1.ground_b.y);
-				const double approach = std::hypot(mx - rx1, my - ry1) < std::hypot(mx - rx2, my - ry2) ? 1.0 : -1.0;
-				o.delta_a_px = approach * da, o.delta_b_px = approach * db;
-			}
-			else
-				o.delta_a_px = da, o.delta_b_px = db;
-			o.delta_ab_px = o.delta_a_px - o.delta_b_px;
-			o.below_offset_px = db - ground_offset_px;
-			// A drop-off's lip and the surface below it in the image are ground: with ground compensation
-			// they must move as the frame's ground does (this rejects e.g. the top of a low wall, whose
-			// face below the edge moves faster than the ground and makes delta_b negative).
-			const bool below_is_ground = !p.ground_compensation || std::abs(o.below_offset_px) <= p.max_below_offset_px;
-			o.occluding = o.delta_ab_px > p.delta_ab_threshold_px && below_is_ground;
+			const auto sa = sideDelta(above[k], e1, e2, H12, p), sb = sideDelta(below[k], e1, e2, H12, p);
+			if (sa && sb) decideEdge(o, *sa, *sb, f1, f2, e1, ground_offset_px, p);
 		}
 		out.push_back(o);
 	}

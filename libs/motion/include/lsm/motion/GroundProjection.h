@@ -39,6 +39,11 @@ struct GroundCamera
 /** H_12 = G_2 G_1^-1: pixel of camera 1 -> pixel of camera 2 for points on the ground plane. */
 cv::Matx33d groundHomography(const GroundCamera& from, const GroundCamera& to);
 
+/** H_inf = K_2 R_2^T R_1 K_1^-1: pixel of camera 1 -> pixel of camera 2 for points at infinity (the
+ * rotation alone). |H_12 x - H_inf x| is the ground's parallax at x: the image motion that the
+ * translation causes, which is what tells heights apart. */
+cv::Matx33d infiniteHomography(const GroundCamera& from, const GroundCamera& to);
+
 /** Applies a homography to a pixel; nullopt when the result is at infinity or behind (w <= 0). */
 std::optional<cv::Point2d> applyHomography(const cv::Matx33d& H, const cv::Point2d& p);
 

@@ -19,6 +19,10 @@
  *       almost no repeatable corners there (1-8 per 30 px band at threshold 5 on the far surface);
  *     - feature_type = orb: ORB keypoints and descriptors in both frames, best Hamming match within
  *       feature_search_px of the prediction, refined by one Lucas-Kanade step;
+ *     - feature_type = dense: no features; each side's band (sampled every dense_step_px) is aligned
+ *       as a whole with I2 warped by the ground homography, along the plane-plus-parallax direction
+ *       through the epipole (MotionDense.cpp). For surfaces too smooth for corners: on lsm-sim's
+ *       scenes the fence and plants lips had 0-2 corners per band and were never measured;
  *     then the signed distances to the edge, their histogram modes (histogramMode), and:
  *     - ground_compensation = false (the paper): delta_a = |da1m - da2m|, delta_b = |db1m - db2m|;
  *     - ground_compensation = true (default): each matched feature's residual r = n . (H12 x1 - x2),
@@ -71,9 +75,10 @@ struct EdgeObservation
 	cv::Point2f image2_a, image2_b;	 //!< the matched segment in I2 [px]
 	mrpt::math::TSegment2D ground_map;	//!< I1 segment projected on z = 0, map frame [m]
 	double edge_ncc = 0;  //!< strip NCC that confirmed the match (step 3)
-	int matches_above = 0, matches_below = 0;  //!< matched features per side (step 6)
+	int matches_above = 0, matches_below = 0;  //!< matched features per side (step 6); dense: band samples of a measured side
 	bool measured = false;	//!< both sides had >= min_feature_matches matches
 	double delta_a_px = 0, delta_b_px = 0, delta_ab_px = 0;	 //!< steps 8-9 (file doc) [px]
+	double ground_parallax_px = 0;	//!< the ground's parallax at the edge's midpoint over the gap, |H12 m - H_inf m| (GroundProjection.h) [px]
 	double below_offset_px = 0;	 //!< ground compensation: mode(r below) - the frame's ground offset [px]
 	bool occluding = false;	 //!< delta_ab > threshold (and, compensated, |below_offset| <= max_below_offset_px)
 };
@@ -115,6 +120,16 @@ class MotionDropOffDetector
 		double max_edge_slope_deg = 30.0;  //!< step 2 (i), [0, 90]
 		double max_range_m = 20.0;	//!< step 2 (ii): ground distance from the robot [m], > 0
 		double delta_ab_threshold_px = 0.35;	 //!< step 9; low = aggressive (high recall) [px], [-50, 50]
+		/** Step 9 also needs delta_ab > this * ground_parallax_px, [0, 1] (0 = off). A drop of height h
+		 * seen from a camera at height H lags the ground by about h / (H + h) of the parallax (0.077
+		 * for 0.10 m at 1.2 m); a relative pose error leaves an error proportional to it too. */
+		double delta_ab_parallax_ratio = 0.05;
+		/** Compensated: the side below must also move as the ground within this * ground_parallax_px
+		 * (a surface within ~6 cm of the ground plane at 1.2 m), [0, 1] (0 = off). */
+		double below_parallax_ratio = 0.05;
+		/** Edges whose ground parallax over the gap is below this are not decided: the translation is
+		 * too small (far edges, slow motion, turning) to tell heights apart [px], >= 0. */
+		double min_ground_parallax_px = 2.0;
 		bool ground_compensation = true;  //!< compare with the ground-predicted motion (see file doc)
 		double max_below_offset_px = 0.4;  //!< compensated: the side below must move as the frame's ground, +- this [px], > 0
 		/** @} */
@@ -133,9 +148,9 @@ class MotionDropOffDetector
 		double min_edge_ncc = 0.6;	//!< [-1, 1]
 		/** @} */
 		/** @name Steps 4-8: features @{ */
-		std::string feature_type = "gftt";	//!< gftt (Shi-Tomasi + KLT tracking) | orb (ORB + Hamming matching)
+		std::string feature_type = "dense";	//!< gftt (Shi-Tomasi + KLT tracking) | orb (ORB + Hamming matching) | dense (band alignment)
 		int band_px = 30;  //!< feature band on each side of an edge [px], [5, 200]
-		int edge_margin_px = 3;	 //!< features closer than this to the edge are ignored [px], [0, 50]
+		int edge_margin_px = 6;	 //!< features (and dense samples) closer than this to the edge are ignored: the edge's own step moves with the ground [px], [0, 50]
 		int max_features = 3000;  //!< features per frame, [10, 100000]
 		int max_features_per_side = 60;	 //!< features used per edge side (evenly subsampled), [1, 10000]
 		double feature_search_px = 10.0;  //!< largest distance of a match from its ground-predicted position [px], (0, 100]
@@ -149,6 +164,9 @@ class MotionDropOffDetector
 		bool subpixel_refine = true;  //!< orb: one Lucas-Kanade step on each match
 		double histogram_bin_px = 0.5;	//!< step 7 bin width [px], (0, 20]
 		int min_feature_matches = 6;  //!< per side, for an edge to be measured, [1, 1000]
+		double dense_search_px = 4.0;  //!< dense: largest shift of a band searched [px], [1, 20]
+		double dense_step_px = 2.0;	 //!< dense: sample spacing along and across the band [px], [1, 10]
+		double dense_min_ncc = 0.5;	 //!< dense: a side is measured if its aligned band correlates this well, [-1, 1]
 		/** @} */
 		/** @name Bad input @{ */
 		double min_translation_m = 0.03;  //!< robot translation over the gap below which there is no cue [m], >= 0
