@@ -64,8 +64,12 @@ const char* kNames[3] = {"step_down", "ramp", "sidewalk"};
 void BM_MotionFrame(benchmark::State& state)
 {
 	const Sequence& s = sequence(static_cast<int>(state.range(0)));
+	// range(1): 0 = the paper's formula (gftt corners, no ground compensation), 1 = defaults (dense
+	// bands), 2 = gftt corners with ground compensation.
 	Detector::Parameters p;
+	const char* kVariant[3] = {"_paper_formula", "", "_gftt"};
 	p.ground_compensation = state.range(1) != 0;
+	if (state.range(1) != 1) p.feature_type = "gftt";
 	Detector det(p);
 	std::map<std::string, std::vector<double>> steps;
 	lsm::motion::FrameResult r;
@@ -91,9 +95,9 @@ void BM_MotionFrame(benchmark::State& state)
 	state.counters["occluding_edges"] = static_cast<double>(r.occludingCount());
 	j["candidate_edges"] = r.candidate_edges, j["matched_edges"] = r.edges.size(), j["occluding_edges"] = r.occludingCount();
 	j["status"] = lsm::motion::statusName(r.status);
-	lsm::bench::report()["motion_frame"][std::string(kNames[state.range(0)]) + (p.ground_compensation ? "" : "_paper_formula")] = j;
+	lsm::bench::report()["motion_frame"][std::string(kNames[state.range(0)]) + kVariant[state.range(1)]] = j;
 }
-BENCHMARK(BM_MotionFrame)->ArgsProduct({{0, 1, 2}, {1}})->Args({0, 0})->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_MotionFrame)->ArgsProduct({{0, 1, 2}, {1, 2}})->Args({0, 0})->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 cv::Mat smoothGrey(const cv::Mat& bgr)
 {
