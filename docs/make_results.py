@@ -24,6 +24,21 @@ print("Issue 3's targets for CS: PR >= 81, RC >= 93, FN <= 7 (aim PR >= 90, RC >
 print("with slope within 2 deg; every drop-off >= 0.10 m with BELOW_GROUND or DROP_OFF_EDGE cells within")
 print("0.15 m of its edge. The tables below say where lsm meets them and where it does not.\n")
 for m in methods:
+    if m == "md":
+        print("## Method `md` (motion cue alone)\n")
+        print("Its map has only DROP_OFF_EDGE and UNKNOWN cells, so cell metrics say nothing; per drop-off")
+        print("(2008 §VII): latency = frames from the lip's first sight (within the truth's visibility range) to")
+        print("the first motion-grid drop-off cell within 0.15 m of it; detection distance = robot to lip then.\n")
+        print("| scene | drop-off | height [m] | frontal | latency [frames] | detection distance [m] |")
+        print("|---|---|---|---|---|---|")
+        for s in SCENES:
+            r = json.load(open(f"{out}/maps/{m}/{s}/report.json"))
+            frontal = {d["id"]: d["frontal"] for d in r.get("md_dropoffs", {}).get("per_dropoff", [])}
+            for d in r.get("dropoffs", []):
+                dist = d.get("detection_distance_m")
+                print(f"| {s} | {d['id']} | {d['height_m']:.2f} | {'yes' if frontal.get(d['id']) else 'no'} | {d.get('latency_frames', '-')} | {'-' if dist is None else f'{dist:.1f}'} |")
+        print()
+        continue
     ev = json.load(open(f"{out}/maps/{m}/eval.json"))
     runs = {r["name"]: r for r in ev["runs"]}
     print(f"## Method `{m}`\n")

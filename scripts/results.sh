@@ -1,14 +1,14 @@
 #!/usr/bin/env bash
 # Reproduces docs/RESULTS.md: simulates every shipped scene (cached under $OUT/sim), builds its
 # map with each method, evaluates against the ground truth with lsm-eval, writes the tables.
-#   scripts/results.sh [OUT_DIR]        (default: results/; methods: LSM_METHODS, default "cs ss cs+md ss+md")
+#   scripts/results.sh [OUT_DIR]        (default: results/; methods: LSM_METHODS, default "cs ss md cs+md ss+md")
 # cs and cs+md use config/build-cs.ini, ss and ss+md config/build-ss.ini, md build-cs.ini (--method).
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 OUT="${1:-$ROOT/results}"
 BIN="${LSM_BUILD_DIR:-$ROOT/build}/bin"
 SCENES=(ramp auditorium fence plants sidewalk stairs office)
-METHODS=(${LSM_METHODS:-cs ss cs+md ss+md})
+METHODS=(${LSM_METHODS:-cs ss md cs+md ss+md})
 [ -n "${LSM_NO_BUILD:-}" ] || "$ROOT/scripts/build.sh" >/dev/null
 mkdir -p "$OUT/sim" "$OUT/maps"
 for s in "${SCENES[@]}"; do

@@ -107,12 +107,6 @@ nlohmann::json rampSlopes(const SafetyMapData& m, const SafetyMapData& gt)
 	return {{"cells", err.size()}, {"median_abs_error_deg", orNull(median(err))}};
 }
 
-/** Latency: frames from a cell's first sight to its first correct unsafe label, over the cells
- * that end up correctly unsafe. */
-/** The motion grid's potential drop-offs against gt/dropoffs.json (2008 §VII, MD per drop-off): a
- * true drop-off is detected when a motion instance has a cell within 0.15 m of its lip; its
- * localization error is the median distance to the lip of the motion cells within 0.5 m of it;
- * a motion instance farther than 0.5 m from every lip is a false drop-off. */
 /** True when the robot drove at the lip: at some frame the lip point nearest to the robot lies within
  * 30 deg of its heading and 6 m, and the lip runs across the heading (more than 45 deg from it). The
  * paper's motion cue detects such frontal drop-offs only; lateral ones (a curb along the route) not. */
@@ -133,6 +127,10 @@ bool isFrontal(const sim::DropOffInstance& d, const TimedPoses& poses)
 	return false;
 }
 
+/** The motion grid's potential drop-offs against gt/dropoffs.json (2008 §VII, MD per drop-off): a
+ * true drop-off is detected when a motion instance has a cell within 0.15 m of its lip; its
+ * localization error is the median distance to the lip of the motion cells within 0.5 m of it;
+ * a motion instance farther than 0.5 m from every lip is a false drop-off. */
 nlohmann::json motionDropOffScore(const CMotionDropOffGrid& motion, const std::string& gt_dir, const TimedPoses& poses)
 {
 	const auto inst = safety::motionDropOffInstances(motion);
@@ -178,6 +176,8 @@ nlohmann::json motionDropOffScore(const CMotionDropOffGrid& motion, const std::s
 			{"per_dropoff", per}};
 }
 
+/** Latency: frames from a cell's first sight to its first correct unsafe label, over the cells
+ * that end up correctly unsafe. */
 nlohmann::json latency(const CSafetyGridMap& map, const SafetyMapData& gt)
 {
 	std::vector<double> lat;
