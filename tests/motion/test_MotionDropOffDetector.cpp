@@ -220,6 +220,54 @@ TEST(MotionDropOffDetector, GroundParallaxIsTheTranslationsImageMotionAndGatesTh
 	EXPECT_FALSE(kept);
 }
 
+TEST(MotionDropOffDetector, LongGapDecidesEdgesWhoseShortGapParallaxIsTooSmall)
+{
+	// The step at 3 m, the robot 0.167 m forward per 5 frames. With min_ground_parallax_px above
+	// the 5-frame pair's parallax at the lip nothing is decided; the 15-frame pair triples it.
+	const test::SceneCamera cam(test::dataFile("step_down.yaml"));
+	std::vector<cv::Mat> images;
+	for (int i = 0; i <= 15; ++i) images.push_back(cam.render(CPose3D(i * kGap / 5, 0, 0, 0, 0, 0), 40 + i));
+	auto run = [&](int long_gap, double min_parallax) {
+		Params p;
+		p.long_frame_gap = long_gap;
+		p.min_ground_parallax_px = min_parallax;
+		MotionDropOffDetector det(p);
+		FrameResult r;
+		for (int i = 0; i <= 15; ++i)
+		{
+			const CPose3D T(i * kGap / 5, 0, 0, 0, 0, 0);
+			r = det.processFrame(images[i], cam.rig(), T);
+		}
+		return r;
+	};
+	const FrameResult base = run(0, 0.0);
+	double lip_parallax = 0;
+	for (const auto& e : base.edges)
+		if (e.occluding && nearX(e, kLipX, 0.05)) lip_parallax = std::max(lip_parallax, e.ground_parallax_px);
+	ASSERT_GT(lip_parallax, 1.0) << "the 5-frame pair must see the lip";
+	const double gate = 1.5 * lip_parallax;
+	const FrameResult short_only = run(0, gate);
+	for (const auto& e : short_only.edges) EXPECT_FALSE(e.occluding && nearX(e, kLipX, 0.05));
+	const FrameResult both = run(15, gate);
+	int long_lips = 0, per_segment_decided = 0;
+	std::vector<int> decided(both.candidate_edges, 0);
+	for (const auto& e : both.edges)
+	{
+		if (e.occluding && nearX(e, kLipX, 0.05))
+		{
+			EXPECT_TRUE(e.long_gap);
+			EXPECT_NEAR(e.ground_parallax_px / lip_parallax, 3.0, 0.6);
+			++long_lips;
+		}
+		if (e.measured && e.ground_parallax_px >= gate) per_segment_decided = std::max(per_segment_decided, ++decided[e.segment]);
+	}
+	EXPECT_GE(long_lips, 1);
+	EXPECT_EQ(per_segment_decided, 1) << "a segment is decided by one pair only";
+	Params bad;
+	bad.long_frame_gap = 5;	 // not > frame_gap
+	EXPECT_THROW(bad.validate("motion"), std::exception);
+}
+
 TEST(MotionDropOffDetector, DefaultGapOfFiveFramesFindsTheStep)
 {
 	const test::SceneCamera cam(test::dataFile("step_down.yaml"));

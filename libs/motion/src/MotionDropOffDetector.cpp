@@ -128,7 +128,8 @@ FrameResult MotionDropOffDetector::processFrame(const cv::Mat& image, const ster
 	r.timings.features_ms = msSince(t);
 	r.candidate_edges = static_cast<int>(f->segments.size());
 	hist.push_back(f);
-	while (static_cast<int>(hist.size()) > p_.frame_gap + 1) hist.pop_front();
+	const int long_gap = p_.long_frame_gap > p_.frame_gap ? p_.long_frame_gap : 0;
+	while (static_cast<int>(hist.size()) > std::max(p_.frame_gap, long_gap) + 1) hist.pop_front();
 
 	auto finish = [&](FrameStatus s) {
 		r.status = s;
@@ -136,7 +137,7 @@ FrameResult MotionDropOffDetector::processFrame(const cv::Mat& image, const ster
 		return r;
 	};
 	if (static_cast<int>(hist.size()) < p_.frame_gap + 1) return finish(FrameStatus::NoPredecessor);
-	const FrameData& f2 = *hist.front();
+	const FrameData& f2 = *hist[hist.size() - 1 - p_.frame_gap];
 	r.frame2 = f2.index;
 	const mrpt::poses::CPose3D rel = T_map_robot - f2.T_map_robot;
 	if (rel.norm() < p_.min_translation_m)
@@ -152,6 +153,30 @@ FrameResult MotionDropOffDetector::processFrame(const cv::Mat& image, const ster
 	r.timings.edge_match_ms = msSince(t);
 	if (em.empty()) return finish(FrameStatus::NoMatchedEdges);
 	r.edges = measureEdges(*f, f2, H12, em, p_, r.ground_offset_px);
+	// The long gap: edges of I1 this pair could not decide (parallax below min_ground_parallax_px,
+	// or a side not measured) are measured again against the frame long_frame_gap earlier, whose
+	// larger translation gives far edges a usable parallax. At most one observation per I1 segment
+	// is decided, so the motion grid still counts an edge once per frame.
+	if (long_gap > 0 && static_cast<int>(hist.size()) >= long_gap + 1)
+	{
+		const FrameData& f3 = *hist.front();
+		std::vector<char> decided(f->segments.size(), 0);
+		for (const auto& e : r.edges)
+			if (e.measured && e.ground_parallax_px >= p_.min_ground_parallax_px) decided[e.segment] = 1;
+		const cv::Matx33d H13 = groundHomography(f->cam, f3.cam);
+		std::vector<EdgeMatch> em3;
+		for (const auto& m : matchEdges(*f, f3, H13, p_))
+			if (!decided[m.i1]) em3.push_back(m);
+		if (!em3.empty() && (T_map_robot - f3.T_map_robot).norm() >= p_.min_translation_m && !f3.segments.empty())
+		{
+			double offset3 = 0;
+			for (auto& e : measureEdges(*f, f3, H13, em3, p_, offset3))
+			{
+				e.long_gap = true;
+				r.edges.push_back(e);
+			}
+		}
+	}
 	r.timings.feature_match_ms = msSince(t);
 	return finish(FrameStatus::Ok);
 }

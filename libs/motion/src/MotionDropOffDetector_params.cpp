@@ -9,12 +9,13 @@ namespace lsm::motion
 void MotionDropOffDetector::Parameters::loadFromConfigFile(const mrpt::config::CConfigFileBase& cfg, const std::string& section)
 {
 	requireKnownKeys(cfg, section,
-					 {"frame_gap", "max_edge_slope_deg", "max_range_m", "delta_ab_threshold_px", "delta_ab_parallax_ratio", "below_parallax_ratio", "min_ground_parallax_px", "ground_compensation", "max_below_offset_px", "blur_sigma_px", "canny_low",
+					 {"frame_gap", "long_frame_gap", "max_edge_slope_deg", "max_range_m", "delta_ab_threshold_px", "delta_ab_parallax_ratio", "below_parallax_ratio", "min_ground_parallax_px", "ground_compensation", "max_below_offset_px", "blur_sigma_px", "canny_low",
 					  "canny_high", "line_fit_tolerance_px", "min_edge_length_px", "edge_match_tol_px", "edge_match_max_angle_deg", "min_edge_overlap",
 					  "strip_half_width_px", "min_edge_ncc", "feature_type", "gftt_quality", "gftt_min_distance_px", "klt_window_px", "klt_levels",
 					  "max_fb_error_px", "band_px", "edge_margin_px", "orb_fast_threshold", "max_features", "max_features_per_side", "feature_search_px",
 					  "max_hamming", "subpixel_refine", "histogram_bin_px", "min_feature_matches", "dense_search_px", "dense_step_px", "dense_min_ncc", "min_translation_m"});
 	LSM_LOAD_PARAM(frame_gap);
+	LSM_LOAD_PARAM(long_frame_gap);
 	LSM_LOAD_PARAM(max_edge_slope_deg);
 	LSM_LOAD_PARAM(max_range_m);
 	LSM_LOAD_PARAM(delta_ab_threshold_px);
@@ -59,6 +60,8 @@ void MotionDropOffDetector::Parameters::loadFromConfigFile(const mrpt::config::C
 void MotionDropOffDetector::Parameters::validate(const std::string& section) const
 {
 	requireInRange(section, "frame_gap", frame_gap, 1, 60);
+	requireInRange(section, "long_frame_gap", long_frame_gap, 0, 120);
+	if (long_frame_gap != 0 && long_frame_gap <= frame_gap) throwConfigError(section, "long_frame_gap", "must be 0 (off) or > frame_gap");
 	requireInRange(section, "max_edge_slope_deg", max_edge_slope_deg, 0, 90);
 	requirePositive(section, "max_range_m", max_range_m);
 	requireInRange(section, "delta_ab_threshold_px", delta_ab_threshold_px, -50, 50);
@@ -106,6 +109,7 @@ void MotionDropOffDetector::Parameters::validate(const std::string& section) con
 void MotionDropOffDetector::Parameters::saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const
 {
 	MRPT_SAVE_CONFIG_VAR_COMMENT(frame_gap, "N: I2 is the frame N earlier, [1, 60]");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(long_frame_gap, "edges the N pair cannot decide are measured against the frame this many earlier (0 = off)");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(max_edge_slope_deg, "keep edges with image slope <= this [deg]");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(max_range_m, "keep edges whose ground projection is within this of the robot [m]");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(delta_ab_threshold_px, "delta_ab above this = occluding edge [px]; low = aggressive");

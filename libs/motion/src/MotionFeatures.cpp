@@ -194,6 +194,7 @@ std::optional<double> sideDelta(const std::vector<const Match*>& ms, const Segme
 EdgeObservation edgeObservation(const FrameData& f1, const FrameData& f2, const Segment& e1, const Segment& e2, const EdgeMatch& m, const cv::Matx33d& H12)
 {
 	EdgeObservation o;
+	o.segment = m.i1;
 	const cv::Point2d mid(e1.at(0.5f * (m.s0 + m.s1)));
 	const auto q = applyHomography(H12, mid), q_inf = applyHomography(infiniteHomography(f1.cam, f2.cam), mid);
 	if (q && q_inf) o.ground_parallax_px = std::hypot(q->x - q_inf->x, q->y - q_inf->y);

@@ -80,7 +80,9 @@ struct EdgeObservation
 	double delta_a_px = 0, delta_b_px = 0, delta_ab_px = 0;	 //!< steps 8-9 (file doc) [px]
 	double ground_parallax_px = 0;	//!< the ground's parallax at the edge's midpoint over the gap, |H12 m - H_inf m| (GroundProjection.h) [px]
 	double below_offset_px = 0;	 //!< ground compensation: mode(r below) - the frame's ground offset [px]
-	bool occluding = false;	 //!< delta_ab > threshold (and, compensated, |below_offset| <= max_below_offset_px)
+	int segment = -1;  //!< index of the I1 segment (after step 2) this observation measures
+	bool long_gap = false;	//!< measured against the frame long_frame_gap earlier (not frame_gap)
+	bool occluding = false;	 //!< step 13 decided: occluding edge (thresholds and gates of Parameters)
 };
 
 /** Wall time of each step of one frame [ms]. */
@@ -117,6 +119,10 @@ class MotionDropOffDetector
 	{
 		/** @name Algorithm 1 (paper defaults) @{ */
 		int frame_gap = 5;	//!< N: I2 is the frame N earlier, [1, 60]
+		/** > frame_gap: edges the frame_gap pair could not decide (ground parallax below
+		 * min_ground_parallax_px, a side not measured) are measured again against the frame this
+		 * many earlier (far edges get 3x the parallax at 15 vs 5); 0 = off, [0, 120] */
+		int long_frame_gap = 0;
 		double max_edge_slope_deg = 30.0;  //!< step 2 (i), [0, 90]
 		double max_range_m = 20.0;	//!< step 2 (ii): ground distance from the robot [m], > 0
 		double delta_ab_threshold_px = 0.35;	 //!< step 9; low = aggressive (high recall) [px], [-50, 50]
