@@ -89,7 +89,7 @@ for m in methods:
 
 print("## Speed per stage (median ms per frame, from each report.json)\n")
 stages = ["rectify", "disparity", "ss_segmentation", "ss_initial_disparity", "ss_plane_fit", "ss_clustering_support", "ss_cost", "ss_graph_cut",
-          "points", "voxel_insert", "evidence_insert", "motion", "safety", "frame_total"]
+          "points", "voxel_insert", "evidence_insert", "motion", "safety", "safety_columns", "safety_analysis", "frame_total"]
 print("| method | " + " | ".join(stages) + " | fps |")
 print("|---|" + "---|" * (len(stages) + 1))
 for m in methods:

@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <cstdio>
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
@@ -147,10 +148,16 @@ void MapBuilder::runSafety(const mrpt::poses::CPose3D& T, int frame)
 	else
 	{
 		// 2009 analysis: on the log-odds voxels (cs) or on the two evidence grids (ss)
-		const auto cols = uses_ss_ ? safety::SafetyAnalyzer::extractColumns(*evidence_) : safety::SafetyAnalyzer::extractColumns(*voxels_);
-		auto analysis = impl_->analyzer.analyze(cols, T.x(), T.y(), T.z());
+		std::optional<safety::ColumnSurfaces> cols;
+		{
+			StageTimer::Scope c(timer_, "safety_columns");
+			cols = uses_ss_ ? safety::SafetyAnalyzer::extractColumns(*evidence_) : safety::SafetyAnalyzer::extractColumns(*voxels_);
+		}
+		StageTimer::Scope a(timer_, "safety_analysis");
+		auto analysis = impl_->analyzer.analyze(*cols, T.x(), T.y(), T.z());
 		local_ = std::move(analysis.map);
 	}
+	StageTimer::Scope u(timer_, "safety_update");
 	if (uses_md_ && uses_stereo_)
 	{
 		// §VI-2: GROUND under the motion grid's drop-offs becomes DROP_OFF_EDGE, in the window and
