@@ -129,8 +129,12 @@ print("""## Reading the numbers (CS, December 2026)
   depth is far cleaner than CS's per-pixel SGBM on the floor (ramp: PR 86 / RC 94 against CS's
   65 / 99), but the §VI height bands have no reachability: the ramp's upper part and the sidewalk's
   street (reachable through the curb cut in the truth) come out ABOVE / BELOW_GROUND, and walls'
-  feet and table undersides cost precision indoors. The motion cue finds the frontal drops it sees
-  (localization about 0.05 m) and no lateral ones, as in the paper.
+  feet and table undersides cost precision indoors.
+- **Motion cue** (dense band alignment and parallax-scaled gates, December 15): it detects every
+  frontal drop (6 of 6) and no lateral one, as in the paper, localized within 0.05 m except on
+  sidewalk, with at most one false drop-off per sequence (the `cs+md` table). It first flags a drop
+  4-11 m away (the `md` table), so its latency from the lip's first sight at the truth's 10 m range is
+  tens of frames, far from the issue's 10: far bands rarely correlate well enough to be measured.
 - **Speed**: the per-stage table above comes from the results run, which shared the 2 cores with
   other jobs. On the idle machine (December 15, `lsm-build -r ramp.rawlog`, Release): cs 18.3
   frames/s median (was 14.6 before the background disparity job with `lookahead_frames = 1`;
