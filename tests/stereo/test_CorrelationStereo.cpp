@@ -140,7 +140,7 @@ TEST_P(CorrelationStereoTest, CorrelationFilterInvalidatesMatchesInIndependentNo
 	const cv::Rect textured(60, 220, 280, 40);
 	const double off = roiStats(run(p, left, right), inside, 12.0).valid;
 	// SGBM carries disparities into the block (BM's own uniqueness test already rejects most).
-	if (GetParam() == Matcher::SGBM) EXPECT_GT(off, 0.05) << "the texture filter alone keeps matches in the noise";
+	if (GetParam() == Matcher::SGBM) { EXPECT_GT(off, 0.05) << "the texture filter alone keeps matches in the noise"; }
 	p.min_correlation = 0.3;
 	const cv::Mat d = run(p, left, right);
 	EXPECT_LT(roiStats(d, inside, 12.0).valid, 0.05) << "without the filter: " << off;
