@@ -103,7 +103,7 @@ SideResult alignSide(const Band& b, const cv::Mat& W, const cv::Matx33d& H12, co
 		}
 		if (gg < 1e-9) break;
 		const double step = std::clamp(num / gg, -0.5, 0.5);
-		t = std::clamp(t + step, -static_cast<double>(R), static_cast<double>(R));  // samples stay inside W
+		t = std::clamp(t + step, -static_cast<double>(R), static_cast<double>(R));  // keeps the samples inside W (see lo, hx, hy)
 		if (std::abs(step) < 0.01) break;
 	}
 	if (!(std::abs(t) < R)) return out;
@@ -124,6 +124,7 @@ std::vector<EdgeObservation> measureEdgesDense(const FrameData& f1, const FrameD
 	ground_offset_px = 0;
 	std::vector<EdgeObservation> out;
 	if (em.empty()) return out;
+	const int R = static_cast<int>(std::ceil(p.dense_search_px));
 	// The epipole of camera 2 in I1, homogeneous: e = K * (camera 2's centre in camera 1's frame).
 	const auto& c1 = f1.cam;
 	double X, Y, Z;
@@ -132,7 +133,6 @@ std::vector<EdgeObservation> measureEdgesDense(const FrameData& f1, const FrameD
 	auto direction = [&](const cv::Point2f& x) { return cv::Point2f(static_cast<float>(e[2] * x.x - e[0]), static_cast<float>(e[2] * x.y - e[1])); };
 
 	// W = I2 warped into I1 by the ground homography, over the bands' box (plus the search margin).
-	const int R = static_cast<int>(std::ceil(p.dense_search_px));
 	const float band = static_cast<float>(p.band_px);
 	std::vector<cv::Point2f> corners;
 	for (const auto& m : em)
@@ -141,18 +141,23 @@ std::vector<EdgeObservation> measureEdgesDense(const FrameData& f1, const FrameD
 		for (float q : {m.s0, m.s1})
 			for (float d : {-band, band}) corners.push_back(s.at(q) + d * s.n);
 	}
-	const int margin = 2 * R + 2;
+	const int margin = 2 * R + 3;
 	const cv::Rect img(0, 0, f1.smooth.cols, f1.smooth.rows);
 	const cv::Rect box = (cv::boundingRect(corners) - cv::Point(margin, margin) + cv::Size(2 * margin + 1, 2 * margin + 1)) & img;
-	if (box.width < 4 || box.height < 4) return out;
+	auto unmeasured = [&]() {
+		for (const auto& m : em) out.push_back(edgeObservation(f1, f2, f1.segments[m.i1], f2.segments[m.i2], m, H12));
+		return out;
+	};
+	if (box.width < 4 * R + 8 || box.height < 4 * R + 8) return unmeasured();
 	const cv::Point2f off(static_cast<float>(box.x), static_cast<float>(box.y));
 	const cv::Matx33d shift(1, 0, box.x, 0, 1, box.y, 0, 0, 1);
 	cv::Mat warped, W, I1;
 	cv::warpPerspective(f2.smooth, warped, cv::Mat(H12 * shift), box.size(), cv::INTER_LINEAR | cv::WARP_INVERSE_MAP, cv::BORDER_REPLICATE);
 	warped.convertTo(W, CV_32F);
 	f1.smooth(box).convertTo(I1, CV_32F);
-	// Samples must stay inside W after any shift in [-R, R] along a direction of length <= 2.
-	const float lo = static_cast<float>(2 * R + 1), hx = static_cast<float>(box.width - 2 * R - 2), hy = static_cast<float>(box.height - 2 * R - 2);
+	// Samples must stay inside W, with the bilinear neighbour, after any shift up to R + 0.5 (the
+	// Gauss-Newton differences at t +- 0.5, t clamped to [-R, R]) along a direction of length <= 2.
+	const float lo = static_cast<float>(2 * R + 2), hx = static_cast<float>(box.width - 2 * R - 3), hy = static_cast<float>(box.height - 2 * R - 3);
 
 	std::vector<SideResult> above(em.size()), below(em.size());
 	std::vector<double> all;

@@ -63,7 +63,7 @@ void computeBandFeatures(FrameData& f, cv::ORB* orb, const Params& p);
 /** Step 3: matches of f1's segments in f2 (H12 = ground homography I1 -> I2). */
 std::vector<EdgeMatch> matchEdges(const FrameData& f1, const FrameData& f2, const cv::Matx33d& H12, const Params& p);
 /** Steps 6-13 for every match: feature matching per side, modes, deltas, decision; also the
- * frame's ground offset (median residual of all tracked features). */
+ * frame's ground offset (median residual of all tracked features; dense: of the below sides). */
 std::vector<EdgeObservation> measureEdges(const FrameData& f1, const FrameData& f2, const cv::Matx33d& H12, const std::vector<EdgeMatch>& m,
 										  const Params& p, double& ground_offset_px);
 

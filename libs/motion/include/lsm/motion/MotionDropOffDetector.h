@@ -13,16 +13,18 @@
  *  4-8. features above and below each matched edge (within band_px; computed once per frame, in the
  *     bands of that frame's own segments, and kept in the history), matched across I1, I2 per side
  *     near their ground-predicted position:
- *     - feature_type = gftt (default): Shi-Tomasi corners of I1 tracked by pyramidal Lucas-Kanade
+ *     - feature_type = gftt: Shi-Tomasi corners of I1 tracked by pyramidal Lucas-Kanade
  *       into I2 warped by the ground homography (ground points stand still and keep their shape),
  *       with a forward-backward check. Measured on lsm-sim's band-limited textures: FAST/ORB finds
  *       almost no repeatable corners there (1-8 per 30 px band at threshold 5 on the far surface);
  *     - feature_type = orb: ORB keypoints and descriptors in both frames, best Hamming match within
  *       feature_search_px of the prediction, refined by one Lucas-Kanade step;
- *     - feature_type = dense: no features; each side's band (sampled every dense_step_px) is aligned
+ *     - feature_type = dense (default): no features; each side's band (sampled every dense_step_px) is aligned
  *       as a whole with I2 warped by the ground homography, along the plane-plus-parallax direction
  *       through the epipole (MotionDense.cpp). For surfaces too smooth for corners: on lsm-sim's
- *       scenes the fence and plants lips had 0-2 corners per band and were never measured;
+ *       scenes the fence and plants lips had 0-2 corners per band and were never measured. A side
+ *       is measured when its aligned band's NCC is >= dense_min_ncc; its residual is the one a
+ *       feature at the band centre would have (below);
  *     then the signed distances to the edge, their histogram modes (histogramMode), and:
  *     - ground_compensation = false (the paper): delta_a = |da1m - da2m|, delta_b = |db1m - db2m|;
  *     - ground_compensation = true (default): each matched feature's residual r = n . (H12 x1 - x2),
@@ -31,11 +33,18 @@
  *       -1 receding. Ground features give r = 0, the lower surface beyond a drop-off r > 0 (it lags
  *       the ground: regions come into view), the vertical face above an obstacle's base r < 0; an
  *       error common to the whole image (pose, calibration) cancels in delta_a - delta_b;
- *  9-13. delta_ab = delta_a - delta_b > delta_ab_threshold_px -> occluding edge (a potential
- *     drop-off), projected to the ground in the map frame. With ground compensation the side below
- *     must also move like the frame's ground (|mode(r below) - median r of all tracked features| <=
- *     max_below_offset_px): a drop-off's near side is ground, the face below the top of a low wall
- *     is not (measured on the ramp scene: -0.65 px there, +-0.2 px below the true lip).
+ *  9-13. delta_ab = delta_a - delta_b > delta_ab_threshold_px and > delta_ab_parallax_ratio x the
+ *     ground's parallax at the edge (ground_parallax_px) -> occluding edge (a potential drop-off),
+ *     projected to the ground in the map frame; edges whose parallax is below
+ *     min_ground_parallax_px are not decided. With ground compensation the side below must also
+ *     move like the frame's ground: |delta_b - ground offset| <= max_below_offset_px and <=
+ *     below_parallax_ratio x the parallax. The ground offset is the median residual of all tracked
+ *     features (gftt, orb) or of the below sides when there are at least 3 (dense; else 0). A
+ *     drop-off's near side is ground, the face below the top of a low wall is not (measured on the
+ *     ramp scene: -0.65 px there, +-0.2 px below the true lip).
+ *  With long_frame_gap > frame_gap, I1 segments the frame_gap pair matched but could not decide are
+ *  measured again against the frame long_frame_gap earlier (only when the frame_gap pair itself
+ *  was processed: a frame that returns early, e.g. NoMotion, does not try the long pair).
  *
  * Defined empty results (FrameStatus says why) for: fewer than frame_gap earlier frames, a robot
  * translation over the gap below min_translation_m (standing still; PureRotation when it turned),
@@ -76,7 +85,7 @@ struct EdgeObservation
 	mrpt::math::TSegment2D ground_map;	//!< I1 segment projected on z = 0, map frame [m]
 	double edge_ncc = 0;  //!< strip NCC that confirmed the match (step 3)
 	int matches_above = 0, matches_below = 0;  //!< matched features per side (step 6); dense: band samples of a measured side
-	bool measured = false;	//!< both sides had >= min_feature_matches matches
+	bool measured = false;	//!< both sides measured: >= min_feature_matches matches (gftt, orb), or NCC >= dense_min_ncc (dense)
 	double delta_a_px = 0, delta_b_px = 0, delta_ab_px = 0;	 //!< steps 8-9 (file doc) [px]
 	double ground_parallax_px = 0;	//!< the ground's parallax at the edge's midpoint over the gap, |H12 m - H_inf m| (GroundProjection.h) [px]
 	double below_offset_px = 0;	 //!< ground compensation: mode(r below) - the frame's ground offset [px]
