@@ -134,7 +134,8 @@ print("""## Reading the numbers (CS, December 2026)
   frontal drop (6 of 6) and no lateral one, as in the paper, localized within 0.05 m except on
   sidewalk, with at most one false drop-off per sequence (the `cs+md` table). It first flags a drop
   4-11 m away (the `md` table), so its latency from the lip's first sight at the truth's 10 m range is
-  tens of frames, far from the issue's 10: far bands rarely correlate well enough to be measured.
+  tens of frames, far from the issue's 10. A longer frame gap and a lower band-NCC bound did not
+  extend the range; what limits it is not analysed.
 - **Speed**: the per-stage table above comes from the results run, which shared the 2 cores with
   other jobs. On the idle machine (December 15, `lsm-build -r ramp.rawlog`, Release): cs 18.3
   frames/s median (was 14.6 before the background disparity job with `lookahead_frames = 1`;
