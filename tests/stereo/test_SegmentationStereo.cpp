@@ -131,7 +131,7 @@ TEST(SegmentationStereo, ViewAngleGateDropsVerticalPlanesSeenAtGrazingAngles)
 		const int s2 = ss->segmentLabels().at<int>(40, 200);
 		const bool kept = ss->segmentPlanes()[s2].kind == PlaneKind::Vertical;
 		EXPECT_EQ(kept, gate < angle_deg) << "gate " << gate;
-		if (!kept) EXPECT_EQ(d.at<float>(40, 200), kInvalidDisparity);
+		if (!kept) { EXPECT_EQ(d.at<float>(40, 200), kInvalidDisparity); }
 		// the ground (horizontal planes) is never gated
 		EXPECT_EQ(ss->planeKindMask().at<uint8_t>(d.rows - 10, d.cols / 2), static_cast<uint8_t>(PlaneKind::Horizontal));
 	}
