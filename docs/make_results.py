@@ -12,6 +12,19 @@ def fmt(v):
     return "-" if v is None else f"{v:.1f}"
 
 
+def dropoff_table(m, with_frontal):
+    """Per drop-off instance of method m: latency and detection distance (2008 §VII) from report.json."""
+    print("| scene | drop-off | height [m] | " + ("frontal | " if with_frontal else "") + "latency [frames] | detection distance [m] |")
+    print("|---|---|---|---|---|" + ("---|" if with_frontal else ""))
+    for s in SCENES:
+        r = json.load(open(f"{out}/maps/{m}/{s}/report.json"))
+        frontal = {d["id"]: d["frontal"] for d in r.get("md_dropoffs", {}).get("per_dropoff", [])}
+        for d in r.get("dropoffs", []):
+            dist = d.get("detection_distance_m")
+            fr = ("yes" if frontal.get(d["id"]) else "no") + " | " if with_frontal else ""
+            print(f"| {s} | {d['id']} | {d['height_m']:.2f} | {fr}{d.get('latency_frames', '-')} | {'-' if dist is None else f'{dist:.1f}'} |")
+
+
 print("# Results\n")
 print("Every number on this page is produced by `scripts/results.sh` (it simulates the seven shipped scenes")
 print("with `lsm-sim`, builds each map with `lsm-build`, and scores it with `lsm-eval cells`). Machine: 2 cores.\n")
@@ -29,14 +42,7 @@ for m in methods:
         print("Its map has only DROP_OFF_EDGE and UNKNOWN cells, so cell metrics say nothing; per drop-off")
         print("(2008 §VII): latency = frames from the lip's first sight (within the truth's visibility range) to")
         print("the first motion-grid drop-off cell within 0.15 m of it; detection distance = robot to lip then.\n")
-        print("| scene | drop-off | height [m] | frontal | latency [frames] | detection distance [m] |")
-        print("|---|---|---|---|---|---|")
-        for s in SCENES:
-            r = json.load(open(f"{out}/maps/{m}/{s}/report.json"))
-            frontal = {d["id"]: d["frontal"] for d in r.get("md_dropoffs", {}).get("per_dropoff", [])}
-            for d in r.get("dropoffs", []):
-                dist = d.get("detection_distance_m")
-                print(f"| {s} | {d['id']} | {d['height_m']:.2f} | {'yes' if frontal.get(d['id']) else 'no'} | {d.get('latency_frames', '-')} | {'-' if dist is None else f'{dist:.1f}'} |")
+        dropoff_table(m, with_frontal=True)
         print()
         continue
     ev = json.load(open(f"{out}/maps/{m}/eval.json"))
@@ -65,13 +71,7 @@ for m in methods:
         print(f"| {s} | {r['frames_processed']} | {r['frames_per_second_median']:.1f} | {fmt(ate) if ate is None else f'{ate:.3f}'} | {fmt(ramp)} | {drops} | {fmt(lat)} |")
     print("\nPer drop-off instance (2008 §VII): latency = frames from the lip's first sight to its first")
     print("BELOW_GROUND / DROP_OFF_EDGE cell within 0.15 m; detection distance = robot to lip at that frame.\n")
-    print("| scene | drop-off | height [m] | latency [frames] | detection distance [m] |")
-    print("|---|---|---|---|---|")
-    for s in SCENES:
-        r = json.load(open(f"{out}/maps/{m}/{s}/report.json"))
-        for d in r.get("dropoffs", []):
-            dist = d.get("detection_distance_m")
-            print(f"| {s} | {d['id']} | {d['height_m']:.2f} | {d.get('latency_frames', '-')} | {'-' if dist is None else f'{dist:.1f}'} |")
+    dropoff_table(m, with_frontal=False)
     if "md" in m:
         print("\nMotion cue per drop-off (the motion grid's instances against the true lips: detected = a motion")
         print("cell within 0.15 m; localization = median distance to the lip of the motion cells within 0.5 m;")

@@ -144,8 +144,9 @@ std::vector<EdgeObservation> measureEdgesDense(const FrameData& f1, const FrameD
 	const int margin = 2 * R + 3;
 	const cv::Rect img(0, 0, f1.smooth.cols, f1.smooth.rows);
 	const cv::Rect box = (cv::boundingRect(corners) - cv::Point(margin, margin) + cv::Size(2 * margin + 1, 2 * margin + 1)) & img;
+	const cv::Matx33d H_inf = infiniteHomography(f1.cam, f2.cam);
 	auto unmeasured = [&]() {
-		for (const auto& m : em) out.push_back(edgeObservation(f1, f2, f1.segments[m.i1], f2.segments[m.i2], m, H12));
+		for (const auto& m : em) out.push_back(edgeObservation(f1.segments[m.i1], f2.segments[m.i2], m, H12, H_inf));
 		return out;
 	};
 	if (box.width < 4 * R + 8 || box.height < 4 * R + 8) return unmeasured();
@@ -208,7 +209,7 @@ std::vector<EdgeObservation> measureEdgesDense(const FrameData& f1, const FrameD
 	{
 		const Segment& e1 = f1.segments[em[k].i1];
 		const Segment& e2 = f2.segments[em[k].i2];
-		EdgeObservation o = edgeObservation(f1, f2, e1, e2, em[k], H12);
+		EdgeObservation o = edgeObservation(e1, e2, em[k], H12, H_inf);
 		o.matches_above = above[k].samples, o.matches_below = below[k].samples;
 		if (above[k].ok && below[k].ok) decideEdge(o, above[k].residual_px, below[k].residual_px, f1, f2, e1, ground_offset_px, p);
 		out.push_back(o);

@@ -191,12 +191,12 @@ std::optional<double> sideDelta(const std::vector<const Match*>& ms, const Segme
 }
 }  // namespace
 
-EdgeObservation edgeObservation(const FrameData& f1, const FrameData& f2, const Segment& e1, const Segment& e2, const EdgeMatch& m, const cv::Matx33d& H12)
+EdgeObservation edgeObservation(const Segment& e1, const Segment& e2, const EdgeMatch& m, const cv::Matx33d& H12, const cv::Matx33d& H_inf)
 {
 	EdgeObservation o;
 	o.segment = m.i1;
 	const cv::Point2d mid(e1.at(0.5f * (m.s0 + m.s1)));
-	const auto q = applyHomography(H12, mid), q_inf = applyHomography(infiniteHomography(f1.cam, f2.cam), mid);
+	const auto q = applyHomography(H12, mid), q_inf = applyHomography(H_inf, mid);
 	if (q && q_inf) o.ground_parallax_px = std::hypot(q->x - q_inf->x, q->y - q_inf->y);
 	o.image_a = e1.a, o.image_b = e1.b, o.image2_a = e2.a, o.image2_b = e2.b;
 	o.ground_map = mrpt::math::TSegment2D(e1.ground_a, e1.ground_b);
@@ -286,11 +286,12 @@ std::vector<EdgeObservation> measureEdges(const FrameData& f1, const FrameData& 
 		ground_offset_px = all[all.size() / 2];
 	}
 	std::vector<EdgeObservation> out;
+	const cv::Matx33d H_inf = infiniteHomography(f1.cam, f2.cam);
 	for (size_t k = 0; k < em.size(); ++k)
 	{
 		const Segment& e1 = f1.segments[em[k].i1];
 		const Segment& e2 = f2.segments[em[k].i2];
-		EdgeObservation o = edgeObservation(f1, f2, e1, e2, em[k], H12);
+		EdgeObservation o = edgeObservation(e1, e2, em[k], H12, H_inf);
 		o.matches_above = static_cast<int>(above[k].size());
 		o.matches_below = static_cast<int>(below[k].size());
 		if (o.matches_above >= p.min_feature_matches && o.matches_below >= p.min_feature_matches)

@@ -70,8 +70,9 @@ std::vector<EdgeObservation> measureEdges(const FrameData& f1, const FrameData& 
 /** Steps 6-13 with feature_type = dense: each side's band aligned as a whole (MotionDense.cpp). */
 std::vector<EdgeObservation> measureEdgesDense(const FrameData& f1, const FrameData& f2, const cv::Matx33d& H12, const std::vector<EdgeMatch>& m,
 											   const Params& p, double& ground_offset_px);
-/** An observation of the matched pair with its images, ground segment, ground flow and NCC, not yet measured. */
-EdgeObservation edgeObservation(const FrameData& f1, const FrameData& f2, const Segment& e1, const Segment& e2, const EdgeMatch& m, const cv::Matx33d& H12);
+/** An observation of the matched pair with its images, ground segment, ground parallax (H12 and
+ * H_inf = infiniteHomography of the pair, computed once per pair) and NCC, not yet measured. */
+EdgeObservation edgeObservation(const Segment& e1, const Segment& e2, const EdgeMatch& m, const cv::Matx33d& H12, const cv::Matx33d& H_inf);
 /** Steps 9-13 from the two sides' deltas (da above, db below, as residuals; see the file doc of
  * MotionDropOffDetector.h): signs, delta_ab, the below-is-ground check, the decision. */
 void decideEdge(EdgeObservation& o, double da, double db, const FrameData& f1, const FrameData& f2, const Segment& e1, double ground_offset_px, const Params& p);

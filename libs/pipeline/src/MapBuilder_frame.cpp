@@ -3,7 +3,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <optional>
 #include <cstdio>
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
@@ -148,13 +147,12 @@ void MapBuilder::runSafety(const mrpt::poses::CPose3D& T, int frame)
 	else
 	{
 		// 2009 analysis: on the log-odds voxels (cs) or on the two evidence grids (ss)
-		std::optional<safety::ColumnSurfaces> cols;
-		{
+		const auto cols = [&] {
 			StageTimer::Scope c(timer_, "safety_columns");
-			cols = uses_ss_ ? safety::SafetyAnalyzer::extractColumns(*evidence_) : safety::SafetyAnalyzer::extractColumns(*voxels_);
-		}
+			return uses_ss_ ? safety::SafetyAnalyzer::extractColumns(*evidence_) : safety::SafetyAnalyzer::extractColumns(*voxels_);
+		}();
 		StageTimer::Scope a(timer_, "safety_analysis");
-		auto analysis = impl_->analyzer.analyze(*cols, T.x(), T.y(), T.z());
+		auto analysis = impl_->analyzer.analyze(cols, T.x(), T.y(), T.z());
 		local_ = std::move(analysis.map);
 	}
 	StageTimer::Scope u(timer_, "safety_update");
