@@ -179,6 +179,38 @@ TEST(CLogOddsVoxelMap, RangeDependentHitScalesTheIncrementBeyondTheReferenceRang
 	EXPECT_EQ(plain.logOdds(g.toIx(at(7.5).x), g.toIy(at(7.5).y), g.toIz(at(7.5).z)), 14);
 }
 
+TEST(CLogOddsVoxelMap, OccupiedColumnBitsMarkExactlyTheOccupiedVoxels)
+{
+	// 100 levels: two words per column, the second one partly used. Random surfaces, each point
+	// inserted three times so that most end voxels pass the occupancy threshold and some stay below.
+	CLogOddsVoxelMap m(4.0, 3.0, 5.0, -1.5, 0.05);
+	const auto& g = m.geometry();
+	ASSERT_EQ(g.nz, 100);
+	std::mt19937 rng(7);
+	std::uniform_real_distribution<float> ux(-1.9f, 1.9f), uy(-1.4f, 1.4f), uz(-1.4f, 3.4f);
+	std::vector<TPoint3Df> pts;
+	for (int i = 0; i < 3000; ++i) pts.emplace_back(ux(rng), uy(rng), uz(rng));
+	for (int k = 0; k < 3; ++k) m.insertPointCloud(std::vector<TPoint3Df>(pts.begin(), pts.begin() + (k + 1) * 1000), TPoint3D(0, 0, 1.2));
+	std::vector<uint64_t> bits;
+	int words = 0;
+	m.occupiedColumnBits(bits, words);
+	ASSERT_EQ(words, 2);
+	const size_t columns = static_cast<size_t>(g.nx) * g.ny;
+	ASSERT_EQ(bits.size(), columns * 2);
+	size_t occupied = 0;
+	for (int iy = 0; iy < g.ny; ++iy)
+		for (int ix = 0; ix < g.nx; ++ix)
+			for (int iz = 0; iz < g.nz; ++iz)
+			{
+				const bool bit = (bits[(iz / 64) * columns + g.linear(ix, iy, 0)] >> (iz % 64)) & 1u;
+				ASSERT_EQ(bit, m.isOccupied(ix, iy, iz)) << ix << " " << iy << " " << iz;
+				occupied += bit;
+			}
+	EXPECT_EQ(occupied, m.countOccupied());
+	EXPECT_GT(occupied, 500u);
+	for (size_t c = 0; c < columns; ++c) EXPECT_EQ(bits[columns + c] >> 36, 0u);	// levels 100-127 do not exist
+}
+
 TEST(CLogOddsVoxelMap, IgnoresPointsBeyondMaxRangeAndOutsideTheGrid)
 {
 	CLogOddsVoxelMap m;

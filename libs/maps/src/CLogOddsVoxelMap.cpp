@@ -6,6 +6,7 @@
 #include <mrpt/config/CConfigFileBase.h>
 #include <mrpt/obs/CObservationPointCloud.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "MapWindows.h"
@@ -131,6 +132,28 @@ mrpt::math::TPoint3Df CLogOddsVoxelMap::voxelPoint(int ix, int iy, int iz) const
 	const float k = static_cast<float>(geom_.resolution_m / 256.0);
 	return {static_cast<float>(geom_.centreX(ix)) + offsets_[3 * i] * k, static_cast<float>(geom_.centreY(iy)) + offsets_[3 * i + 1] * k,
 			static_cast<float>(geom_.centreZ(iz)) + offsets_[3 * i + 2] * k};
+}
+
+void CLogOddsVoxelMap::occupiedColumnBits(std::vector<uint64_t>& bits, int& words_per_column) const
+{
+	const auto& g = geom_;
+	const int words = (g.nz + 63) / 64;
+	words_per_column = words;
+	const size_t columns = static_cast<size_t>(g.nx) * g.ny;
+	bits.assign(columns * words, 0);
+	const int8_t thr = occ_threshold_;
+	constexpr size_t kBlock = 2048;	 // columns per pass: their words stay in cache across the z slices
+	for (size_t c0 = 0; c0 < columns; c0 += kBlock)
+	{
+		const size_t c1 = std::min(columns, c0 + kBlock);
+		for (int iz = 0; iz < g.nz; ++iz)
+		{
+			const int8_t* slice = cells_.data() + g.linear(0, 0, iz);
+			uint64_t* word = bits.data() + static_cast<size_t>(iz / 64) * columns;
+			const int shift = iz % 64;
+			for (size_t c = c0; c < c1; ++c) word[c] |= static_cast<uint64_t>(slice[c] > thr) << shift;	 // branch-free: vectorizes
+		}
+	}
 }
 
 void CLogOddsVoxelMap::forEachOccupied(const std::function<void(int, int, int, const mrpt::math::TPoint3Df&)>& fn) const

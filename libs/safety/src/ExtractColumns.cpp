@@ -84,12 +84,19 @@ ColumnSurfaces SafetyAnalyzer::extractColumns(const CLogOddsVoxelMap& map)
 	const auto& vg = map.geometry();
 	ColumnSurfaces out = emptyColumns(vg);
 	const float r = static_cast<float>(vg.resolution_m);
+	std::vector<uint64_t> bits;
+	int words = 0;
+	map.occupiedColumnBits(bits, words);
 	for (int iy = 0; iy < vg.ny; ++iy)
 		for (int ix = 0; ix < vg.nx; ++ix)
 		{
-			auto& col = out.columns[out.geom.linear(ix, iy)];
+			const size_t c = out.geom.linear(ix, iy), columns = out.geom.cellCount();
+			bool any = false;
+			for (int k = 0; k < words; ++k) any = any || bits[k * columns + c] != 0;
+			if (!any) continue;
+			auto& col = out.columns[c];
 			forEachRun(
-				vg.nz, [&](int iz) { return map.isOccupied(ix, iy, iz); },
+				vg.nz, [&](int iz) { return (bits[(iz / 64) * columns + c] >> (iz % 64)) & 1u; },
 				[&](int lo, int top) {
 					const auto p = map.voxelPoint(ix, iy, top);
 					// The surface height: the densest voxel of point weight around the top voxel

@@ -103,30 +103,76 @@ void Analysis::segment()
 
 void Analysis::localSlopes(std::vector<float>& slope) const
 {
-	const int w = p_.slope_window_cells;
+	// Least-squares plane over the (2w+1)^2 window of each cell, using the window's cells of the
+	// cell's own region. Windows lying wholly inside one region (most of a floor) take their
+	// moments from summed-area tables in O(1); the others are summed cell by cell.
+	const int w = p_.slope_window_cells, W = g_.width, H = g_.height;
+	const double res = g_.resolution_m;
 	slope.assign(g_.cellCount(), kNaN);
-	for (int y = 0; y < g_.height; ++y)
-		for (int x = 0; x < g_.width; ++x)
+	auto solve = [&](size_t c, double n, double sx, double sy, double sxx, double sxy, double syy, double sh, double sxh, double syh) {
+		// Rows (dx res, dy res, 1) as in the per-cell sum; dx, dy in cells.
+		Eigen::Matrix3d A;
+		A << res * res * sxx, res * res * sxy, res * sx, res * res * sxy, res * res * syy, res * sy, res * sx, res * sy, n;
+		const Eigen::Vector3d sol = A.ldlt().solve(Eigen::Vector3d(res * sxh, res * syh, sh));
+		slope[c] = static_cast<float>(std::atan(std::hypot(sol.x(), sol.y())) * 180 / M_PI);
+	};
+	// Summed-area tables (one row and column of zeros in front) of the moments of observed cells
+	// and of two link indicators: a horizontal (vertical) link is broken when the cell or its
+	// right (upper) neighbour is unobserved or the two are in different regions.
+	const int SW = W + 1;
+	enum { kN, kX, kY, kXX, kXY, kYY, kH, kXH, kYH, kBrokenH, kBrokenV, kSums };
+	static thread_local std::vector<double> sat;  // reused: a fresh 3.5 MB table per frame costs page faults
+	sat.resize(static_cast<size_t>(SW) * (H + 1) * kSums);
+	std::fill(sat.begin(), sat.begin() + static_cast<size_t>(SW) * kSums, 0.0);  // row 0; column 0 below
+	auto at = [&](int x, int y, int k) -> double& { return sat[(static_cast<size_t>(y) * SW + x) * kSums + k]; };
+	for (int y = 0; y <= H; ++y)
+		for (int k = 0; k < kSums; ++k) at(0, y, k) = 0.0;
+	for (int y = 0; y < H; ++y)
+		for (int x = 0; x < W; ++x)
+		{
+			const size_t c = g_.linear(x, y);
+			double v[kSums] = {};
+			const int r = region_[c];
+			if (r >= 0)
+			{
+				const double h = h_[c];
+				v[kN] = 1, v[kX] = x, v[kY] = y, v[kXX] = double(x) * x, v[kXY] = double(x) * y, v[kYY] = double(y) * y, v[kH] = h, v[kXH] = x * h, v[kYH] = y * h;
+			}
+			v[kBrokenH] = x + 1 < W && (r < 0 || region_[c + 1] != r) ? 1 : 0;
+			v[kBrokenV] = y + 1 < H && (r < 0 || region_[c + W] != r) ? 1 : 0;
+			for (int k = 0; k < kSums; ++k) at(x + 1, y + 1, k) = v[k] + at(x, y + 1, k) + at(x + 1, y, k) - at(x, y, k);
+		}
+	auto box = [&](int x0, int y0, int x1, int y1, int k) { return at(x1 + 1, y1 + 1, k) - at(x0, y1 + 1, k) - at(x1 + 1, y0, k) + at(x0, y0, k); };
+	for (int y = 0; y < H; ++y)
+		for (int x = 0; x < W; ++x)
 		{
 			const size_t c = g_.linear(x, y);
 			if (region_[c] < 0) continue;
-			Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
-			Eigen::Vector3d bvec = Eigen::Vector3d::Zero();
-			int n = 0;
+			const bool inside = x >= w && y >= w && x + w < W && y + w < H;
+			if (inside && w > 0 && box(x - w, y - w, x + w - 1, y + w, kBrokenH) == 0 && box(x - w, y - w, x + w, y + w - 1, kBrokenV) == 0)
+			{
+				// One region throughout: moments about the cell from the tables.
+				const double n = box(x - w, y - w, x + w, y + w, kN), Sx = box(x - w, y - w, x + w, y + w, kX), Sy = box(x - w, y - w, x + w, y + w, kY);
+				const double Sh = box(x - w, y - w, x + w, y + w, kH);
+				const double sxx = box(x - w, y - w, x + w, y + w, kXX) - 2 * x * Sx + n * x * x;
+				const double syy = box(x - w, y - w, x + w, y + w, kYY) - 2 * y * Sy + n * y * y;
+				const double sxy = box(x - w, y - w, x + w, y + w, kXY) - x * Sy - y * Sx + n * x * y;
+				const double sxh = box(x - w, y - w, x + w, y + w, kXH) - x * Sh, syh = box(x - w, y - w, x + w, y + w, kYH) - y * Sh;
+				solve(c, n, Sx - n * x, Sy - n * y, sxx, sxy, syy, Sh, sxh, syh);
+				continue;
+			}
+			double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0, syy = 0, sh = 0, sxh = 0, syh = 0;
 			for (int dy = -w; dy <= w; ++dy)
 				for (int dx = -w; dx <= w; ++dx)
 				{
 					if (!g_.contains(x + dx, y + dy)) continue;
 					const size_t nc = g_.linear(x + dx, y + dy);
 					if (region_[nc] != region_[c]) continue;
-					const Eigen::Vector3d row(dx * g_.resolution_m, dy * g_.resolution_m, 1.0);
-					A += row * row.transpose();
-					bvec += row * h_[nc];
-					++n;
+					const double h = h_[nc];
+					n += 1, sx += dx, sy += dy, sxx += dx * dx, sxy += dx * dy, syy += dy * dy, sh += h, sxh += dx * h, syh += dy * h;
 				}
 			if (n < 6) continue;
-			const Eigen::Vector3d sol = A.ldlt().solve(bvec);
-			slope[c] = static_cast<float>(std::atan(std::hypot(sol.x(), sol.y())) * 180 / M_PI);
+			solve(c, n, sx, sy, sxx, sxy, syy, sh, sxh, syh);
 		}
 }
 

@@ -99,6 +99,10 @@ class CLogOddsVoxelMap : public mrpt::maps::CMetricMap
 	/** Accumulated weight of the points that hit the voxel (0 = never hit): a point at range
 	 * r <= 1 m weighs 1, farther ones (1 m / r)^4. */
 	float pointWeight(int ix, int iy, int iz) const { return weights_[geom_.linear(ix, iy, iz)]; }
+	/** Marks the occupied voxels of every column in `words_per_column` = ceil(nz / 64) 64-bit words:
+	 * voxel iz of column c = geometry().linear(ix, iy, 0) is bit iz % 64 of bits[(iz / 64) * nx * ny + c].
+	 * Reads the grid once in memory order (z is the slowest index, so walking a column is a strided scan). */
+	void occupiedColumnBits(std::vector<uint64_t>& bits, int& words_per_column) const;
 	/** Calls fn(ix, iy, iz, point) for every occupied voxel, in index order. */
 	void forEachOccupied(const std::function<void(int, int, int, const mrpt::math::TPoint3Df&)>& fn) const;
 	size_t countOccupied() const;
