@@ -8,6 +8,7 @@
 #include <mrpt/opengl/CSetOfObjects.h>
 #include <mrpt/serialization/CArchive.h>
 
+#include <map>
 #include <random>
 #include <set>
 #include <tuple>
@@ -229,6 +230,49 @@ TEST(CLogOddsVoxelMap, RecentreKeepsWorldContent)
 	EXPECT_NEAR(g.x0, -2.0, 1e-9);
 	EXPECT_EQ(m.logOdds(g.toIx(p.x), g.toIy(p.y), g.toIz(p.z)), 14);
 	EXPECT_EQ(voxelsWith(m, 14).size(), 1u);
+}
+
+TEST(CLogOddsVoxelMap, RecentreInEveryDirectionKeepsEachVoxelAtItsWorldPosition)
+{
+	// Brute-force reference: every voxel of the moved window holds what the old window held at the
+	// same world cell (log-odds, point weight, mean point), or the empty state if it was outside.
+	for (const auto& [tx, ty] : std::vector<std::pair<double, double>>{{3, 0}, {-3, 0}, {0, 3}, {0, -3}, {2.6, -3.1}, {-2.7, 2.9}, {3.3, 3.2}, {-3.4, -2.6}})
+	{
+		CLogOddsVoxelMap m(6.0, 5.0, 2.0, -1.0, 0.1);
+		std::mt19937 rng(11);
+		std::uniform_real_distribution<float> ux(-2.9f, 2.9f), uy(-2.4f, 2.4f), uz(-0.9f, 0.9f);
+		std::vector<TPoint3Df> pts;
+		for (int i = 0; i < 4000; ++i) pts.emplace_back(ux(rng), uy(rng), uz(rng));
+		m.insertPointCloud(pts, TPoint3D(0, 0, 0.5));
+		const auto g0 = m.geometry();
+		std::map<Voxel, std::tuple<int, float, float>> before;	// world cell -> (log-odds, weight, mean z)
+		for (int iz = 0; iz < g0.nz; ++iz)
+			for (int iy = 0; iy < g0.ny; ++iy)
+				for (int ix = 0; ix < g0.nx; ++ix)
+					before[{ix + static_cast<int>(std::lround(g0.x0 / g0.resolution_m)), iy + static_cast<int>(std::lround(g0.y0 / g0.resolution_m)), iz}] = {
+						m.logOdds(ix, iy, iz), m.pointWeight(ix, iy, iz), m.voxelPoint(ix, iy, iz).z};
+		ASSERT_TRUE(m.recentre(tx, ty)) << tx << " " << ty;
+		const auto& g = m.geometry();
+		int kept = 0;
+		for (int iz = 0; iz < g.nz; ++iz)
+			for (int iy = 0; iy < g.ny; ++iy)
+				for (int ix = 0; ix < g.nx; ++ix)
+				{
+					const auto it = before.find({ix + static_cast<int>(std::lround(g.x0 / g.resolution_m)), iy + static_cast<int>(std::lround(g.y0 / g.resolution_m)), iz});
+					if (it == before.end())
+					{
+						ASSERT_EQ(m.logOdds(ix, iy, iz), 0);
+						ASSERT_EQ(m.pointWeight(ix, iy, iz), 0.0f);
+						continue;
+					}
+					const auto [lo, w, z] = it->second;
+					ASSERT_EQ(m.logOdds(ix, iy, iz), lo) << tx << " " << ty << " voxel " << ix << " " << iy << " " << iz;
+					ASSERT_EQ(m.pointWeight(ix, iy, iz), w);
+					ASSERT_FLOAT_EQ(m.voxelPoint(ix, iy, iz).z, z);
+					kept += lo != 0;
+				}
+		EXPECT_GT(kept, 300) << tx << " " << ty;
+	}
 }
 
 TEST(CLogOddsVoxelMap, SerializationRoundTrip)

@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
+#include <type_traits>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -63,21 +65,31 @@ inline bool windowShift(const VoxelGridGeometry& g, double x, double y, int& sx,
 }
 
 /** Moves one per-voxel array (`per_voxel` entries per voxel) by (sx, sy) voxels: new voxel ix takes
- * old voxel ix + sx; voxels that come in start as `fill`. Rows are copied as whole runs. */
+ * old voxel ix + sx; voxels that come in start as `fill`. In place, row runs moved with memmove in
+ * the order that reads every source row before it is overwritten (no new 10-32 MB array per move:
+ * its page faults made a move cost ~50 ms). */
 template <typename T>
 void shiftVoxels(std::vector<T>& a, const VoxelGridGeometry& g, int sx, int sy, size_t per_voxel = 1, const T& fill = T{})
 {
-	std::vector<T> moved(a.size(), fill);
+	static_assert(std::is_trivially_copyable_v<T>, "shiftVoxels moves bytes");
 	const int x_lo = std::max(0, -sx), x_hi = std::min(g.nx, g.nx - sx);
-	if (x_lo < x_hi)
-		for (int iz = 0; iz < g.nz; ++iz)
-			for (int iy = 0; iy < g.ny; ++iy)
-			{
-				const int oy = iy + sy;
-				if (oy < 0 || oy >= g.ny) continue;
-				const auto from = a.begin() + static_cast<std::ptrdiff_t>(per_voxel * g.linear(x_lo + sx, oy, iz));
-				std::copy(from, from + static_cast<std::ptrdiff_t>(per_voxel * (x_hi - x_lo)), moved.begin() + static_cast<std::ptrdiff_t>(per_voxel * g.linear(x_lo, iy, iz)));
-			}
-	a.swap(moved);
+	const size_t row_len = per_voxel * static_cast<size_t>(g.nx);
+	auto moveRow = [&](int iz, int iy) {
+		T* row = a.data() + per_voxel * g.linear(0, iy, iz);
+		const int oy = iy + sy;
+		if (oy < 0 || oy >= g.ny || x_lo >= x_hi)
+		{
+			std::fill(row, row + row_len, fill);
+			return;
+		}
+		std::memmove(row + per_voxel * x_lo, a.data() + per_voxel * g.linear(x_lo + sx, oy, iz), per_voxel * (x_hi - x_lo) * sizeof(T));
+		std::fill(row, row + per_voxel * x_lo, fill);
+		std::fill(row + per_voxel * x_hi, row + row_len, fill);
+	};
+	// Source = destination + sy rows + sx voxels within the same z slice: with a forward offset the
+	// rows are moved in ascending order, with a backward one in descending order.
+	const bool forward = static_cast<long>(sy) * g.nx + sx >= 0;
+	for (int iz = 0; iz < g.nz; ++iz)
+		for (int k = 0; k < g.ny; ++k) moveRow(iz, forward ? k : g.ny - 1 - k);
 }
 }  // namespace lsm::detail
