@@ -135,11 +135,16 @@ print("""## Reading the numbers (CS, December 2026)
   sidewalk, with at most one false drop-off per sequence (the `cs+md` table). It first flags a drop
   4-11 m away (the `md` table), so its latency from the lip's first sight at the truth's 10 m range is
   tens of frames, far from the issue's 10. A longer frame gap and a lower band-NCC bound did not
-  extend the range; what limits it is not analysed.
-- **Speed**: the per-stage table above comes from the results run, which shared the 2 cores with
-  other jobs. On the idle machine (December 15, `lsm-build -r ramp.rawlog`, Release): cs 18.3
-  frames/s median (was 14.6 before the background disparity job with `lookahead_frames = 1`;
-  disparity 43, voxel insertion 28, safety 23 ms median, now overlapping), ss+md 11.5-13.9 frames/s
-  (SS 60-75 ms: segmentation 35-43 ms beside the 38-49 ms initial SGBM, costs 17-19 ms, graph cut
-  ~1 ms). Targets: cs 20 frames/s (not met), ss / ss+md 10 frames/s (met).
+  extend the range. On plants (first flag at 3.9 m, target 4 m) the robot turns to face the lip only
+  4.5 m from it; from 4.44 m on the lip is measured in every frame with delta_ab 1.0-1.6 px (threshold
+  0.37), but the below-side gate rejects 8 of the first 11 frames because the frame's ground offset
+  swings between -1.0 and +1.8 px. Relaxing the gate (no offset, or either reference) flags it at
+  4.3 m but adds false drop-offs on ramp or sidewalk (2 on sidewalk), so it stays.
+- **Speed**: the per-stage table above comes from the results run (December 15 evening, a 2-core
+  AMD EPYC host at 2.1 GHz): cs 16.6, ss 9.7, ss+md 10.0 frames/s median. SS's own segmentation takes
+  22 ms alone (`bench_stereo`) but 77-80 ms here, where it shares the two cores with the initial
+  SGBM and the main thread; the morning's run of the same SS code on the earlier host gave 40 ms and
+  14.3 frames/s, so the SS target (10 frames/s) is at the edge on this host. For cs, `bench_pipeline`
+  (docs/BENCHMARKS.md, `scripts/benchmarks.sh`) gives 23.9 frames/s median with the images already
+  decoded (a live camera; target 20 met) and 17.6 when PNG decoding shares the cores (not met).
 """)
