@@ -291,6 +291,28 @@ TEST_F(LsmBuildApp, FramesOptionProcessesExactlyThoseFrames)
 	EXPECT_GT(floor.n[code(Label::Ground)], 0) << floor.text();
 }
 
+TEST_F(LsmBuildApp, StereoJobsAndLookAheadChangeOnlyTheSchedule)
+{
+	// Frames prepared one at a time, against three workers preparing frames concurrently two
+	// frames ahead: every frame still goes through a rectifier and a matcher of its own and is
+	// processed in order with the same pose, so the maps are byte-identical. (lookahead_frames = 0
+	// is not compared: a frame processed as soon as its pose is known can get an earlier estimate.)
+	const std::string serial = writeConfig(path("serial.ini"), {{"build", "stereo_jobs", "1"}, {"build", "lookahead_frames", "1"}});
+	const std::string parallel = writeConfig(path("parallel.ini"), {{"build", "stereo_jobs", "3"}, {"build", "lookahead_frames", "2"}});
+	for (const auto& [cfg, out] : std::vector<std::pair<std::string, std::string>>{{serial, "serial"}, {parallel, "parallel"}})
+	{
+		const auto r = runBuild("-q -r '" + rawlog() + "' -c '" + cfg + "' -o '" + path(out) + "' --frames 0:24", path(out + "_run"));
+		ASSERT_EQ(r.exit_code, 0) << r.all();
+	}
+	for (const std::string f : {"labels.png", "height_cm.png", "slope_deg.png"})
+		EXPECT_EQ(readTextFile(path("serial/" + f)), readTextFile(path("parallel/" + f))) << f;
+	EXPECT_EQ(readJson(path("parallel/report.json"))["frames_processed"].get<int>(), 24);
+	const auto grid = readSafetyMap(path("serial"));
+	int labelled = 0;
+	for (uint8_t l : grid.labels) labelled += l != code(Label::Unknown);
+	EXPECT_GT(labelled, 1000);	// the comparison is over a real map
+}
+
 TEST_F(LsmBuildApp, OverlaysArePerProcessedFrame)
 {
 	const int first = 10, last = 20;

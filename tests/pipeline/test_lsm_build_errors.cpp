@@ -247,6 +247,10 @@ TEST_F(LsmBuildConfigErrors, BadValueNamesSectionAndKey)
 	const auto r = run("-q -r '" + raw_ + "' -c '" + cfg + "' -o '" + path("out") + "'");
 	EXPECT_NE(r.exit_code, 0) << r.all();
 	expectNamed(r, {"lsm-build: error:", "[build]", "safety_every_n"});
+	const std::string cfg3 = writeConfig(path("bad3.ini"), {{"build", "stereo_jobs", "9"}});
+	const auto r3 = run("-q -r '" + raw_ + "' -c '" + cfg3 + "' -o '" + path("out") + "'");
+	EXPECT_NE(r3.exit_code, 0) << r3.all();
+	expectNamed(r3, {"[build]", "stereo_jobs"});
 	const std::string cfg2 = writeConfig(path("bad2.ini"), {{"build", "method", "zz"}});
 	const auto r2 = run("-q -r '" + raw_ + "' -c '" + cfg2 + "' -o '" + path("out") + "'");
 	EXPECT_NE(r2.exit_code, 0) << r2.all();

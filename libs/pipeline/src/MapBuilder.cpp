@@ -34,7 +34,7 @@ std::optional<std::string> wrappedConfigError(const std::exception& e)
 
 void MapBuilder::Parameters::loadFromConfigFile(const mrpt::config::CConfigFileBase& cfg, const std::string& section)
 {
-	requireKnownKeys(cfg, section, {"method", "safety_rules", "stereo_label", "first_frame", "last_frame", "safety_every_n", "pose_wait_s", "window_ahead_m", "lookahead_frames"});
+	requireKnownKeys(cfg, section, {"method", "safety_rules", "stereo_label", "first_frame", "last_frame", "safety_every_n", "pose_wait_s", "window_ahead_m", "lookahead_frames", "stereo_jobs"});
 	LSM_LOAD_PARAM(method);
 	LSM_LOAD_PARAM(safety_rules);
 	LSM_LOAD_PARAM(stereo_label);
@@ -44,6 +44,7 @@ void MapBuilder::Parameters::loadFromConfigFile(const mrpt::config::CConfigFileB
 	LSM_LOAD_PARAM(pose_wait_s);
 	LSM_LOAD_PARAM(window_ahead_m);
 	LSM_LOAD_PARAM(lookahead_frames);
+	LSM_LOAD_PARAM(stereo_jobs);
 	if (method != "cs" && method != "ss" && method != "md" && method != "cs+md" && method != "ss+md")
 		throwConfigError(section, "method", "unknown method '" + method + "' (available: cs, ss, md, cs+md, ss+md)");
 	if (safety_rules.empty()) safety_rules = method.rfind("ss", 0) == 0 ? "projection" : "analysis";
@@ -55,6 +56,7 @@ void MapBuilder::Parameters::loadFromConfigFile(const mrpt::config::CConfigFileB
 	requireInRange(section, "pose_wait_s", pose_wait_s, 0.0, 60.0);
 	requireInRange(section, "window_ahead_m", window_ahead_m, -100.0, 100.0);
 	requireInRange(section, "lookahead_frames", lookahead_frames, 0, 8);
+	requireInRange(section, "stereo_jobs", stereo_jobs, 1, 4);
 }
 
 void MapBuilder::Parameters::saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const
@@ -67,6 +69,7 @@ void MapBuilder::Parameters::saveToConfigFile(mrpt::config::CConfigFileBase& c, 
 	MRPT_SAVE_CONFIG_VAR_COMMENT(safety_every_n, "safety analysis every n-th frame");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(pose_wait_s, "how long a frame waits for pose data [s]");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(lookahead_frames, "frames queued behind a frame before it is processed (overlap)");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(stereo_jobs, "stereo frames prepared at the same time, each with its own rectifier and matcher, [1, 4]");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(window_ahead_m, "local window centre ahead of the robot [m]");
 }
 
@@ -78,16 +81,19 @@ MapBuilder::MapBuilder(const mrpt::config::CConfigFileBase& cfg) : impl_(std::ma
 	pose_ = std::make_unique<pose::PoseEstimator>(pp);
 	stereo::StereoRectifier::Parameters rp;
 	rp.loadFromConfigFile(cfg, "stereo_rectify");
-	impl_->rectifier = stereo::StereoRectifier(rp);
 	uses_ss_ = p_.method.rfind("ss", 0) == 0;
 	uses_stereo_ = p_.method != "md";
 	uses_md_ = p_.method.find("md") != std::string::npos;
-	if (uses_stereo_)
+	impl_->workers.resize(static_cast<size_t>(p_.stereo_jobs));
+	for (auto& w : impl_->workers)
 	{
-		impl_->disparity = stereo::createDisparityAlgorithm(cfg, uses_ss_ ? "stereo_ss" : "stereo_cs");
-		impl_->ss = dynamic_cast<const stereo::SegmentationStereo*>(impl_->disparity.get());
-		if (uses_ss_ && !impl_->ss) throwConfigError("stereo_ss", "method", "method " + p_.method + " needs [stereo_ss] method = ss");
+		w.rectifier = stereo::StereoRectifier(rp);
+		if (!uses_stereo_) continue;
+		w.disparity = stereo::createDisparityAlgorithm(cfg, uses_ss_ ? "stereo_ss" : "stereo_cs");
+		w.ss = dynamic_cast<const stereo::SegmentationStereo*>(w.disparity.get());
+		if (uses_ss_ && !w.ss) throwConfigError("stereo_ss", "method", "method " + p_.method + " needs [stereo_ss] method = ss");
 	}
+	last_jobs_.resize(impl_->workers.size());
 	if (uses_md_)
 	{
 		motion::MotionDropOffDetector::Parameters mp;
@@ -152,12 +158,13 @@ void MapBuilder::process(const mrpt::obs::CObservation::Ptr& obs)
 		if (!p_.stereo_label.empty() && st->sensorLabel != p_.stereo_label) return;
 		const int frame = stereo_seen_++;
 		if (frame < p_.first_frame || (p_.last_frame >= 0 && frame >= p_.last_frame)) return;
-		const auto prev = last_job_;
-		last_job_ = std::async(std::launch::async, [this, st, prev] {
-						if (prev.valid()) prev.wait();	// one frame at a time through the rectifier and matcher
-						return prepareFrame(st);
-					}).share();
-		pending_.push_back({st, frame, mrpt::Clock::toDouble(st->timestamp), last_job_});
+		const size_t w = static_cast<size_t>(frame) % last_jobs_.size();
+		const auto prev = last_jobs_[w];
+		last_jobs_[w] = std::async(std::launch::async, [this, st, prev, w] {
+							if (prev.valid()) prev.wait();	// one frame at a time through each rectifier and matcher
+							return prepareFrame(st, w);
+						}).share();
+		pending_.push_back({st, frame, mrpt::Clock::toDouble(st->timestamp), last_jobs_[w]});
 	}
 	flushPending(false);
 }

@@ -4,6 +4,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "lsm/pipeline/MapBuilder.h"
 #include "lsm/motion/MotionDropOffDetector.h"
@@ -29,9 +30,14 @@ struct MapBuilder::Prepared
 struct MapBuilder::Impl
 {
 	mrpt::maps::CMultiMetricMap maps;  //!< holds the voxel map and the safety grid ([MetricMaps])
-	stereo::StereoRectifier rectifier;
-	std::unique_ptr<stereo::DisparityAlgorithm> disparity;
-	const stereo::SegmentationStereo* ss = nullptr;	 //!< `disparity` when the method is ss (for the plane kinds)
+	/** One background stereo job: rectification and disparity of one frame at a time. */
+	struct StereoWorker
+	{
+		stereo::StereoRectifier rectifier;
+		std::unique_ptr<stereo::DisparityAlgorithm> disparity;
+		const stereo::SegmentationStereo* ss = nullptr;	 //!< `disparity` when the method is ss (for the plane kinds)
+	};
+	std::vector<StereoWorker> workers;	//!< [build] stereo_jobs of them
 	std::unique_ptr<stereo::DisparityToPoints> to_points;
 	safety::SafetyAnalyzer analyzer;  //!< cs: the 2009 analysis
 	safety::ProjectionRules projection;	 //!< ss: the 2008 §VI rules

@@ -27,25 +27,26 @@ double msSince(std::chrono::steady_clock::time_point t0)
 }
 }  // namespace
 
-std::shared_ptr<MapBuilder::Prepared> MapBuilder::prepareFrame(const std::shared_ptr<mrpt::obs::CObservationStereoImages>& obs)
+std::shared_ptr<MapBuilder::Prepared> MapBuilder::prepareFrame(const std::shared_ptr<mrpt::obs::CObservationStereoImages>& obs, size_t worker)
 {
-	// Runs on a background thread, one frame at a time (see last_job_); touches only the rectifier
-	// and the disparity method, which nothing else uses.
+	// Runs on a background thread, one frame at a time per worker (see last_jobs_); touches only
+	// that worker's rectifier and disparity method, which nothing else uses.
+	auto& wk = impl_->workers[worker];
 	auto p = std::make_shared<Prepared>();
 	auto t0 = std::chrono::steady_clock::now();
 	obs->imageLeft.forceLoad();
 	if (obs->hasImageRight) obs->imageRight.forceLoad();
 	p->image_ms = msSince(t0);
 	t0 = std::chrono::steady_clock::now();
-	p->pair = impl_->rectifier.prepare(*obs);
+	p->pair = wk.rectifier.prepare(*obs);
 	p->rectify_ms = msSince(t0);
 	if (uses_stereo_)
 	{
 		t0 = std::chrono::steady_clock::now();
-		impl_->disparity->setRig(p->pair.rig);	// ss: world planes in the robot frame
-		impl_->disparity->compute(p->pair.left, p->pair.right, p->disparity);
+		wk.disparity->setRig(p->pair.rig);	// ss: world planes in the robot frame
+		wk.disparity->compute(p->pair.left, p->pair.right, p->disparity);
 		p->disparity_ms = msSince(t0);
-		if (impl_->ss) p->ss_times = impl_->ss->lastTimes(), p->kinds = impl_->ss->planeKindMask().clone();
+		if (wk.ss) p->ss_times = wk.ss->lastTimes(), p->kinds = wk.ss->planeKindMask().clone();
 	}
 	return p;
 }
@@ -101,7 +102,7 @@ void MapBuilder::stereoFrame(const Prepared& prep, const mrpt::poses::CPose3D& T
 		StageTimer::Scope s(timer_, "points");
 		impl_->to_points->computeInMap(disparity, pair.rig, T, pts);
 	}
-	if (impl_->ss) recordSsTimes(prep);
+	if (uses_ss_) recordSsTimes(prep);
 	const double cx = T.x() + std::cos(T.yaw()) * p_.window_ahead_m, cy = T.y() + std::sin(T.yaw()) * p_.window_ahead_m;
 	if (uses_ss_)
 	{

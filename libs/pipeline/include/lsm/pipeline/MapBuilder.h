@@ -97,6 +97,9 @@ class MapBuilder
 		 * safety stage. Labels keep the frame's own index; the map is this many frames behind the
 		 * newest image. 0 = process as soon as the pose is known. [0, 8] */
 		int lookahead_frames = 1;
+		/** Stereo frames prepared at the same time, each job with its own rectifier and matcher
+		 * (frame k on job k % stereo_jobs); frames are still processed in order. [1, 4] */
+		int stereo_jobs = 1;
 		double window_ahead_m = 2.5;  //!< the local window's centre lies this far ahead of the robot [m]
 
 		void loadFromConfigFile(const mrpt::config::CConfigFileBase& cfg, const std::string& section) override;
@@ -165,7 +168,7 @@ class MapBuilder
 	void flushPending(bool final);
 	void processFrame(const Pending& f, const mrpt::poses::CPose3D& T_map_robot);
 	void runSafety(const mrpt::poses::CPose3D& T_map_robot, int frame);
-	std::shared_ptr<Prepared> prepareFrame(const std::shared_ptr<mrpt::obs::CObservationStereoImages>& obs);
+	std::shared_ptr<Prepared> prepareFrame(const std::shared_ptr<mrpt::obs::CObservationStereoImages>& obs, size_t worker);
 	void stereoFrame(const Prepared& prep, const mrpt::poses::CPose3D& T_map_robot, stereo::StereoPoints& pts);
 	void recordSsTimes(const Prepared& prep);  //!< the SS steps of the frame's disparity as stages "ss_<step>"
 	void writeOverlay(int frame, const cv::Mat& left_bgr, const std::vector<mrpt::math::TPoint3Df>& points_map, const std::vector<int32_t>& pixels) const;
@@ -190,9 +193,10 @@ class MapBuilder
 	int last_frame_ = -1;  //!< stereo frame index of the last processed frame
 	double last_obs_t_ = 0, sum_valid_ = 0, sum_points_ = 0;
 	mrpt::poses::CPose3D last_pose_;
-	/** The newest frame's background job; each job waits for the one before (the rectifier and the
-	 * matcher serve one frame at a time). Last member: destroyed (joined) before everything it uses. */
-	std::shared_future<std::shared_ptr<Prepared>> last_job_;
+	/** Per stereo worker, the newest frame's background job; each job waits for the one before it on
+	 * the same worker (a rectifier and a matcher serve one frame at a time). Last member: destroyed
+	 * (joined) before everything it uses. */
+	std::vector<std::shared_future<std::shared_ptr<Prepared>>> last_jobs_;
 };
 
 }  // namespace lsm::pipeline
