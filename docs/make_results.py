@@ -141,10 +141,12 @@ print("""## Reading the numbers (CS, December 2026)
   swings between -1.0 and +1.8 px. Relaxing the gate (no offset, or either reference) flags it at
   4.3 m but adds false drop-offs on ramp or sidewalk (2 on sidewalk), so it stays.
 - **Speed**: the per-stage table above comes from the results run (December 15 evening, a 2-core
-  AMD EPYC host at 2.1 GHz): cs 16.6, ss 9.7, ss+md 10.0 frames/s median. SS's own segmentation takes
-  22 ms alone (`bench_stereo`) but 77-80 ms here, where it shares the two cores with the initial
-  SGBM and the main thread; the morning's run of the same SS code on the earlier host gave 40 ms and
-  14.3 frames/s, so the SS target (10 frames/s) is at the edge on this host. For cs, `bench_pipeline`
-  (docs/BENCHMARKS.md, `scripts/benchmarks.sh`) gives 23.9 frames/s median with the images already
-  decoded (a live camera; target 20 met) and 17.6 when PNG decoding shares the cores (not met).
+  AMD EPYC host at 2.1 GHz, `[build] stereo_jobs = 2`): cs 17.1, cs+md 15.7, ss 11.6, ss+md 11.0
+  frames/s median. With two stereo jobs, two frames are prepared at a time, so `disparity` and
+  the `ss_*` steps (wall time per frame) overlap each other and show up longer than the frame
+  period. Run before that change, on the same host: ss 9.7, ss+md 10.0 frames/s. SS's own
+  segmentation takes 22 ms alone (`bench_stereo`). The morning's run on the earlier host gave 14.3.
+  Targets: ss / ss+md 10 frames/s met. For cs, `bench_pipeline` (docs/BENCHMARKS.md,
+  `scripts/benchmarks.sh`) gives the frame rate with the images already decoded (a live camera;
+  target 20) and with PNG decoding sharing the cores.
 """)
