@@ -18,6 +18,30 @@ def fmt(v, digits=1):
     return "-" if v is None else f"{v:.{digits}f}"
 
 
+def ratio_range(v, num, den):
+    """min-max over the four cloud/state rows of time(num) / time(den)."""
+    r = [v["insertion"][c][st][num]["median_ms"] / v["insertion"][c][st][den]["median_ms"]
+         for c in ("gt", "sgbm") for st in ("fresh", "steady")]
+    return f"{min(r):.1f}-{max(r):.1f}x"
+
+
+def verdict(p, v):
+    pipe = p["pipeline"]
+    out = ["### Where the targets stand", ""]
+    out.append("- Pipeline >= 20 frames/s: " + "; ".join(
+        f"{name} {pipe[k]['frames_per_s_median']:.1f} median ({pipe[k]['frames_per_s_end_to_end']:.1f} end to end, "
+        f"{'met' if pipe[k]['met'] else '**not met**'})" for k, name in MODES) + ".")
+    t = v["targets"]
+    met = all(t[c][st][k]["met"] for c in t for st in t[c] for k in t[c][st])
+    out.append(f"- Voxel insertion: OctoMap / ours {ratio_range(v, 'octomap', 'ours')}, MRPT / ours "
+               f"{ratio_range(v, 'mrpt', 'ours')} ({'met' if met else '**not met**'} in every cloud and state).")
+    out.append(f"- Like for like: `octomap_discretize` / `ours` (one ray per end cell) {ratio_range(v, 'octomap_discretize', 'ours')}; "
+               f"`octomap` / `ours_no_decorrelate` (one ray per point) {ratio_range(v, 'octomap', 'ours_no_decorrelate')}; "
+               f"`ours_no_decorrelate` / `mrpt` (MRPT's cheaper ray) {ratio_range(v, 'ours_no_decorrelate', 'mrpt')}; "
+               f"`ours_no_margin` / `ours` {ratio_range(v, 'ours_no_margin', 'ours')}.")
+    return out
+
+
 def pipeline_section(p):
     out = ["### Whole CS pipeline (`bench_pipeline`, 3 runs of 60 ramp frames per mode)", ""]
     pipe = p["pipeline"]
@@ -84,7 +108,7 @@ def main():
     lines = [f"Machine: {m.get('cpus', '?')} cores ({m.get('cpu', '?')}); 1-minute load average before / after: "
              f"pipeline {p.get('load_average_1min_before', '?')} / {p.get('load_average_1min_after', '?')}, "
              f"voxels {v.get('load_average_1min_before', '?')} / {v.get('load_average_1min_after', '?')}.", ""]
-    lines += pipeline_section(p) + [""] + voxel_section(v)
+    lines += verdict(p, v) + [""] + pipeline_section(p) + [""] + voxel_section(v)
     print("\n".join(lines))
 
 

@@ -87,10 +87,11 @@ ColumnSurfaces SafetyAnalyzer::extractColumns(const CLogOddsVoxelMap& map)
 	std::vector<uint64_t> bits;
 	int words = 0;
 	map.occupiedColumnBits(bits, words);
+	const size_t columns = out.geom.cellCount();
 	for (int iy = 0; iy < vg.ny; ++iy)
 		for (int ix = 0; ix < vg.nx; ++ix)
 		{
-			const size_t c = out.geom.linear(ix, iy), columns = out.geom.cellCount();
+			const size_t c = out.geom.linear(ix, iy);
 			bool any = false;
 			for (int k = 0; k < words; ++k) any = any || bits[k * columns + c] != 0;
 			if (!any) continue;

@@ -152,12 +152,12 @@ void Analysis::localSlopes(std::vector<float>& slope) const
 			if (inside && w > 0 && box(x - w, y - w, x + w - 1, y + w, kBrokenH) == 0 && box(x - w, y - w, x + w, y + w - 1, kBrokenV) == 0)
 			{
 				// One region throughout: moments about the cell from the tables.
-				const double n = box(x - w, y - w, x + w, y + w, kN), Sx = box(x - w, y - w, x + w, y + w, kX), Sy = box(x - w, y - w, x + w, y + w, kY);
-				const double Sh = box(x - w, y - w, x + w, y + w, kH);
-				const double sxx = box(x - w, y - w, x + w, y + w, kXX) - 2 * x * Sx + n * x * x;
-				const double syy = box(x - w, y - w, x + w, y + w, kYY) - 2 * y * Sy + n * y * y;
-				const double sxy = box(x - w, y - w, x + w, y + w, kXY) - x * Sy - y * Sx + n * x * y;
-				const double sxh = box(x - w, y - w, x + w, y + w, kXH) - x * Sh, syh = box(x - w, y - w, x + w, y + w, kYH) - y * Sh;
+				auto win = [&](int k) { return box(x - w, y - w, x + w, y + w, k); };
+				const double n = win(kN), Sx = win(kX), Sy = win(kY), Sh = win(kH);
+				const double sxx = win(kXX) - 2 * x * Sx + n * x * x;
+				const double syy = win(kYY) - 2 * y * Sy + n * y * y;
+				const double sxy = win(kXY) - x * Sy - y * Sx + n * x * y;
+				const double sxh = win(kXH) - x * Sh, syh = win(kYH) - y * Sh;
 				solve(c, n, Sx - n * x, Sy - n * y, sxx, sxy, syy, Sh, sxh, syh);
 				continue;
 			}
