@@ -47,6 +47,13 @@ TEST_F(LsmBuildMethods, SegmentationStereoLabelsTheSceneGeometry)
 	EXPECT_GE(lower.known(), lower.cells / 2) << lower.text();
 	EXPECT_GE(lower.shareOfKnown(Label::BelowGround), 0.8) << lower.text();
 	EXPECT_LE(lower.share(Label::Ground), 0.10) << lower.text();
+	// Beyond the paper (build-ss.ini's drop_edge_search_m): GROUND beside BELOW_GROUND becomes
+	// DROP_OFF_EDGE, without the motion cue. Measured here: SS reads the lower floor as GROUND up
+	// to 0.5 m past the lip (x 4.5 -> 5.0), so the edge cells lie there (54 in x 4.5 .. 5.1), and
+	// none on the floor before the step.
+	const auto lip = countAndPrint("lip", m, kStepX, -1.0, kStepX + 0.6, 1.0);
+	EXPECT_GE(lip.n[code(Label::DropOffEdge)], 30) << lip.text();
+	EXPECT_EQ(countRegion(m, -10, -10, kStepX, 10).n[code(Label::DropOffEdge)], 0);
 	const auto wall = countAndPrint("wall", m, kWallX - kWallThickness / 2, -1.0, kWallX + kWallThickness / 2, 1.0);
 	// Measured 66 %: the wall foot stands in the lower floor, whose cells outvote it in some columns.
 	EXPECT_GE(wall.share(Label::AboveGround), 0.6) << wall.text();

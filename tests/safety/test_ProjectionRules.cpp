@@ -134,10 +134,42 @@ TEST(ProjectionRules, SafetyMapFromTheLogOddsVoxelMap)
 		}
 }
 
+TEST(ProjectionRules, DropEdgeRuleMarksGroundBesideBelowGround)
+{
+	// One row of 10 cm columns: GROUND x = 0..4, UNKNOWN 5..6 (the strip a lip hides), BELOW 7..9;
+	// a second row: GROUND 0..4 beside ABOVE_GROUND 5..9 (a wall, not a drop).
+	SafetyMapData m;
+	m.geom.width = 10, m.geom.height = 2, m.geom.resolution_m = 0.1;
+	m.labels.assign(20, lsm::code(Label::Ground));
+	for (int ix = 5; ix < 10; ++ix)
+	{
+		m.labels[m.geom.linear(ix, 0)] = lsm::code(ix < 7 ? Label::Unknown : Label::BelowGround);
+		m.labels[m.geom.linear(ix, 1)] = lsm::code(Label::AboveGround);
+	}
+	const auto labelsWith = [&](double search_m) {
+		ProjectionRules r;
+		r.params.drop_edge_search_m = search_m;
+		SafetyMapData out = m;
+		r.markDropEdges(out);
+		return out;
+	};
+	const SafetyMapData off = labelsWith(0.0), near = labelsWith(0.1), wide = labelsWith(0.3);
+	EXPECT_EQ(off.labels, m.labels);  // the paper's rules: no DROP_OFF_EDGE
+	EXPECT_EQ(near.labels, m.labels);  // 1 cell: the lower side lies beyond the 2 unknown columns
+	for (int iy = 0; iy < 2; ++iy)
+		for (int ix = 0; ix < 10; ++ix)
+		{
+			const Label want = iy == 0 && ix == 4 ? Label::DropOffEdge : m.labelAt(ix, iy);
+			EXPECT_EQ(wide.labelAt(ix, iy), want) << "column " << ix << ", " << iy;
+		}
+	// Beside the BELOW cells of the first row, the second row's GROUND (x = 4) sees ABOVE first: no edge.
+	EXPECT_EQ(wide.labelAt(4, 1), Label::Ground);
+}
+
 TEST(ProjectionRules, ParametersFromTheIniSection)
 {
 	mrpt::config::CConfigFileMemory cfg(
-		"[safety_ss]\nabove_ground_min_m = 0.15\nbelow_ground_max_m = -0.2\nignore_above_m = 1.2\nmajority_fraction = 0.6\nmin_above_cells = 2\n");
+		"[safety_ss]\nabove_ground_min_m = 0.15\nbelow_ground_max_m = -0.2\nignore_above_m = 1.2\nmajority_fraction = 0.6\nmin_above_cells = 2\ndrop_edge_search_m = 0.4\n");
 	ProjectionRules::Parameters p;
 	p.loadFromConfigFile(cfg, "safety_ss");
 	EXPECT_DOUBLE_EQ(p.above_ground_min_m, 0.15);
@@ -145,6 +177,7 @@ TEST(ProjectionRules, ParametersFromTheIniSection)
 	EXPECT_DOUBLE_EQ(p.ignore_above_m, 1.2);
 	EXPECT_DOUBLE_EQ(p.majority_fraction, 0.6);
 	EXPECT_EQ(p.min_above_cells, 2);
+	EXPECT_DOUBLE_EQ(p.drop_edge_search_m, 0.4);
 	const auto errorOf = [](const std::string& text) {
 		try
 		{

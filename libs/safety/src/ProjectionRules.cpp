@@ -3,6 +3,7 @@
 
 #include <mrpt/config/CConfigFileBase.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -14,12 +15,13 @@ namespace lsm::safety
 {
 void ProjectionRules::Parameters::loadFromConfigFile(const mrpt::config::CConfigFileBase& cfg, const std::string& section)
 {
-	requireKnownKeys(cfg, section, {"above_ground_min_m", "below_ground_max_m", "ignore_above_m", "majority_fraction", "min_above_cells"});
+	requireKnownKeys(cfg, section, {"above_ground_min_m", "below_ground_max_m", "ignore_above_m", "majority_fraction", "min_above_cells", "drop_edge_search_m"});
 	LSM_LOAD_PARAM(above_ground_min_m);
 	LSM_LOAD_PARAM(below_ground_max_m);
 	LSM_LOAD_PARAM(ignore_above_m);
 	LSM_LOAD_PARAM(majority_fraction);
 	LSM_LOAD_PARAM(min_above_cells);
+	LSM_LOAD_PARAM(drop_edge_search_m);
 	requireInRange(section, "above_ground_min_m", above_ground_min_m, -10, 10);
 	if (!(below_ground_max_m < above_ground_min_m))
 		throwConfigError(section, "below_ground_max_m", "must be below above_ground_min_m (" + std::to_string(above_ground_min_m) + ")");
@@ -27,6 +29,7 @@ void ProjectionRules::Parameters::loadFromConfigFile(const mrpt::config::CConfig
 		throwConfigError(section, "ignore_above_m", "must be above above_ground_min_m (" + std::to_string(above_ground_min_m) + ")");
 	if (!(majority_fraction >= 0.5 && majority_fraction < 1.0)) throwConfigError(section, "majority_fraction", "must be in [0.5, 1)");
 	requireInRange(section, "min_above_cells", min_above_cells, 0, 1e6);
+	requireInRange(section, "drop_edge_search_m", drop_edge_search_m, 0, 5);
 }
 
 void ProjectionRules::Parameters::saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const
@@ -36,6 +39,34 @@ void ProjectionRules::Parameters::saveToConfigFile(mrpt::config::CConfigFileBase
 	MRPT_SAVE_CONFIG_VAR_COMMENT(ignore_above_m, "cells higher than this are not counted [m]");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(majority_fraction, "'most': more than this fraction of the counted cells");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(min_above_cells, "this many above-ground cells block a column (0 = off)");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(drop_edge_search_m, "GROUND beside BELOW_GROUND (across this much unknown) -> DROP_OFF_EDGE (0 = off) [m]");
+}
+
+void ProjectionRules::markDropEdges(SafetyMapData& m) const
+{
+	if (params.drop_edge_search_m <= 0) return;
+	const auto& g = m.geom;
+	const int reach = std::max(1, static_cast<int>(std::lround(params.drop_edge_search_m / g.resolution_m)));
+	constexpr int dx[4] = {1, -1, 0, 0}, dy[4] = {0, 0, 1, -1};
+	std::vector<size_t> edges;
+	for (int iy = 0; iy < g.height; ++iy)
+		for (int ix = 0; ix < g.width; ++ix)
+		{
+			if (m.labels[g.linear(ix, iy)] != code(Label::Ground)) continue;
+			bool edge = false;
+			for (int d = 0; d < 4 && !edge; ++d)
+				for (int k = 1; k <= reach; ++k)
+				{
+					const int nx = ix + dx[d] * k, ny = iy + dy[d] * k;
+					if (!g.contains(nx, ny)) break;
+					const uint8_t l = m.labels[g.linear(nx, ny)];
+					if (l == code(Label::Unknown)) continue;
+					edge = l == code(Label::BelowGround);
+					break;
+				}
+			if (edge) edges.push_back(g.linear(ix, iy));
+		}
+	for (size_t c : edges) m.labels[c] = code(Label::DropOffEdge);
 }
 
 Label ProjectionRules::classify(const ColumnBands& c) const
@@ -99,6 +130,7 @@ SafetyMapData ProjectionRules::projectGrid(const VoxelGridGeometry& g, double z_
 		m.labels[col] = code(classify(counts[col]));
 		if (top[col] >= 0) m.height_m[col] = static_cast<float>(g.centreZ(top[col]));
 	}
+	markDropEdges(m);
 	return m;
 }
 

@@ -22,8 +22,12 @@
  *     ground band, e.g. the foot of a wall), else BELOW_GROUND (ground and lower cells split evenly:
  *     the surface is not clearly at ground level). Ties go to the unsafe label.
  * The same rules serve the two SS evidence grids (a cell counts once if it is occupied in either)
- * and the CS log-odds voxel map ("a similar process is followed for the 3D point cloud"). DROP_OFF_EDGE
- * is never produced here (it comes from the motion grid).
+ * and the CS log-odds voxel map ("a similar process is followed for the 3D point cloud"). With the
+ * paper's rules DROP_OFF_EDGE is never produced here (it comes from the motion grid). An option
+ * beyond the paper (drop_edge_search_m > 0), the edge rule of the 2009 analysis and of the
+ * simulator's ground truth:
+ *  7. a GROUND column whose first labelled column in one of the 4 directions, across at most
+ *     drop_edge_search_m of UNKNOWN columns (the strip a lip hides), is BELOW_GROUND -> DROP_OFF_EDGE.
  * Stateless apart from its parameters; thread-compatible.
  */
 #include <mrpt/config/CLoadableOptions.h>
@@ -60,11 +64,14 @@ class ProjectionRules
 		double ignore_above_m = 1.5;  //!< cells higher than this are not counted (robot height + margin) [m]
 		double majority_fraction = 0.5;	 //!< "most": a band needs more than this fraction of the counted cells, [0.5, 1)
 		int min_above_cells = 0;  //!< > 0: this many above-band cells make a column ABOVE_GROUND (0 = the paper's rules)
+		double drop_edge_search_m = 0.0;  //!< > 0: rule 7, GROUND beside BELOW_GROUND -> DROP_OFF_EDGE (0 = the paper's rules) [m]
 
 		void loadFromConfigFile(const mrpt::config::CConfigFileBase& cfg, const std::string& section) override;
 		void saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const override;
 	} params;
 
+	/** Rule 7 on a labelled map (no-op when drop_edge_search_m is 0). */
+	void markDropEdges(SafetyMapData& m) const;
 	/** The label of a column from its band counts (rules 1-6 above). */
 	Label classify(const ColumnBands& c) const;
 	/** Band counts of cells at heights `z_m` (map frame) for ground at `z_ground_m`. */
