@@ -53,6 +53,10 @@ for m in methods:
     for label, key in KEYS:
         row = [fmt(runs[s]["metrics"][key]) for s in SCENES if s in runs]
         print(f"| {label} | " + " | ".join(row) + f" | {fmt(ev['average']['metrics'][key])} | {fmt(ev['pooled']['metrics'][key])} |")
+    # PR counts cells, so it depends on how many of the scored cells are unsafe in the truth.
+    share = [100.0 * runs[s]["counts"]["truth_unsafe"] / runs[s]["counts"]["scored"] for s in SCENES if s in runs]
+    pooled = 100.0 * sum(runs[s]["counts"]["truth_unsafe"] for s in SCENES if s in runs) / sum(runs[s]["counts"]["scored"] for s in SCENES if s in runs)
+    print("| Unsafe in truth | " + " | ".join(fmt(v) for v in share) + f" | {fmt(sum(share) / len(share))} | {fmt(pooled)} |")
     print("\nPaper style (UNKNOWN left out):\n")
     print("| metric | " + " | ".join(SCENES) + " | average |")
     print("|---|" + "---|" * (len(SCENES) + 1))
@@ -112,13 +116,17 @@ print("""## Reading the numbers (CS, December 2026)
 - **Recall** of hazards is high where the hazard is seen (ramp, fence, office); it drops where a small
   drop-off's lower side is barely visible (auditorium's 12-13 cm steps: the lower floor is partly taken
   for level ground) and on sidewalk, where stereo noise on the 15 cm curb leaves part of the lip unmarked.
-- **Precision** is the main shortfall. Three causes, in order of cells lost: (1) cells the cameras saw
-  but the map never labelled (UNKNOWN counts as marked unsafe in the primary rule; compare the coverage
-  row); (2) on sidewalk the street is reachable through the curb cut in the ground truth, but lsm does
-  not connect the 1 m curb-cut ramp to both levels (its slope is now right; why the street still
-  is not reached through it is not analysed yet), so the street comes out BELOW_GROUND (PR 3 %);
-  (3) phantom obstacles from stereo mismatches near depth edges (table legs, pickets, the ramp's
-  railing) that survive the 3-hit occupancy threshold.
+- **Precision** is the main shortfall. PR counts cells, so it falls with the share of unsafe cells in
+  the truth (the `Unsafe in truth` row): on sidewalk about 2 % of the scored cells are unsafe, so
+  even a few per cent of safe cells marked unsafe (or left UNKNOWN) bring PR under 10 %, and the
+  per-sequence average PR is pulled down by sidewalk and office whatever the other scenes do. Causes,
+  in order of cells lost: (1) cells the cameras saw but the map never labelled (UNKNOWN counts as
+  marked unsafe in the primary rule; compare the coverage row), mostly surfaces 6-10 m away or seen
+  only through gaps (grass behind fence's pickets); (2) on sidewalk the street in front of the final
+  pose is reachable through the curb cut in the truth, but lsm first sees it well after turning to
+  face the curb, when the cut has long left the local window, so the street there comes out
+  BELOW_GROUND; (3) phantom obstacles from stereo mismatches near depth edges (table legs, pickets,
+  the ramp's railing) that survive the 3-hit occupancy threshold.
 - **Ramps** are GROUND with the right slope since the column heights come from the densest
   range-weighted points (ramp 0.3 deg, sidewalk's curb cut 0.4 deg off; the top voxel's mean gave
   5 cm terraces, 7 deg off, and the ramp and its landing ABOVE_GROUND). The same change blurs a
@@ -129,7 +137,9 @@ print("""## Reading the numbers (CS, December 2026)
   depth is far cleaner than CS's per-pixel SGBM on the floor (ramp: PR 86 / RC 94 against CS's
   65 / 99), but the §VI height bands have no reachability: the ramp's upper part and the sidewalk's
   street (reachable through the curb cut in the truth) come out ABOVE / BELOW_GROUND, and walls'
-  feet and table undersides cost precision indoors.
+  feet and table undersides cost precision indoors. Rule 7 (GROUND beside BELOW_GROUND ->
+  DROP_OFF_EDGE, beyond the paper) raised SS's RC from 83.0 to 85.2 (December 21); SS's planes carry
+  the upper floor over the strip a lip hides, so its edges can lie up to ~0.5 m past the lip.
 - **Motion cue** (dense band alignment and parallax-scaled gates, December 15): it detects every
   frontal drop (6 of 6) and no lateral one, as in the paper, localized within 0.05 m except on
   sidewalk, with at most one false drop-off per sequence (the `cs+md` table). It first flags a drop
@@ -140,13 +150,11 @@ print("""## Reading the numbers (CS, December 2026)
   0.37), but the below-side gate rejects 8 of the first 11 frames because the frame's ground offset
   swings between -1.0 and +1.8 px. Relaxing the gate (no offset, or either reference) flags it at
   4.3 m but adds false drop-offs on ramp or sidewalk (2 on sidewalk), so it stays.
-- **Speed**: the per-stage table above comes from the results run (December 15 evening, a 2-core
-  AMD EPYC host at 2.1 GHz, `[build] stereo_jobs = 2`): cs 17.1, cs+md 15.7, ss 11.6, ss+md 11.0
-  frames/s median. With two stereo jobs, two frames are prepared at a time, so `disparity` and
+- **Speed**: the per-stage table above comes from this results run (2-core host, `[build]
+  stereo_jobs = 2`). With two stereo jobs, two frames are prepared at a time, so `disparity` and
   the `ss_*` steps (wall time per frame) overlap each other and show up longer than the frame
-  period. Run before that change, on the same host: ss 9.7, ss+md 10.0 frames/s. SS's own
-  segmentation takes 22 ms alone (`bench_stereo`). The morning's run on the earlier host gave 14.3.
-  Targets: ss / ss+md 10 frames/s met. For cs, `bench_pipeline` (docs/BENCHMARKS.md,
-  `scripts/benchmarks.sh`) gives the frame rate with the images already decoded (a live camera;
-  target 20) and with PNG decoding sharing the cores.
+  period. lsm-build decodes the rawlog's PNG images on the same two cores (about 7 ms per image);
+  `bench_pipeline` (docs/BENCHMARKS.md, `scripts/benchmarks.sh`) gives the CS frame rate with the
+  images already decoded (a live camera; target 20) and with the decoding sharing the cores.
+  Targets: cs 20 frames/s (issue 3, a live camera: see BENCHMARKS.md), ss and ss+md 10 frames/s.
 """)
