@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "AnalysisImpl.h"
+#include "GridScan.h"
 
 namespace lsm::safety
 {
@@ -20,7 +21,6 @@ namespace lsm::safety::detail
 namespace
 {
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
-constexpr int kDx[4] = {1, -1, 0, 0}, kDy[4] = {0, 0, 1, -1};
 }  // namespace
 
 SafetyAnalysis Analysis::run(double rx, double ry, double z_ground)
@@ -235,17 +235,8 @@ void Analysis::dropEdges()
 			if (m.labels[c] != code(Label::Ground) || region_[c] < 0 || !regions_[region_[c]].reachable) continue;
 			for (int d = 0; d < 4; ++d)
 			{
-				bool edge = false;
-				for (int k = 1; k <= reach; ++k)
-				{
-					const int nx = x + kDx[d] * k, ny = y + kDy[d] * k;
-					if (!g_.contains(nx, ny)) break;
-					const size_t nc = g_.linear(nx, ny);
-					if (cols_.columns[nc].empty()) continue;
-					edge = m.labels[nc] == code(Label::BelowGround) || (!std::isnan(m.height_m[nc]) && m.height_m[nc] < h_[c] - p_.drop_min_m);
-					break;
-				}
-				if (edge)
+				const auto nc = firstOutwards(g_, x, y, d, reach, [&](size_t n) { return cols_.columns[n].empty(); });
+				if (nc && (m.labels[*nc] == code(Label::BelowGround) || (!std::isnan(m.height_m[*nc]) && m.height_m[*nc] < h_[c] - p_.drop_min_m)))
 				{
 					edges.push_back(c);
 					break;

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 
+#include "GridScan.h"
 #include "lsm/core/Params.h"
 #include "lsm/maps/CEvidenceVoxelMap.h"
 #include "lsm/maps/CLogOddsVoxelMap.h"
@@ -47,24 +48,21 @@ void ProjectionRules::markDropEdges(SafetyMapData& m) const
 	if (params.drop_edge_search_m <= 0) return;
 	const auto& g = m.geom;
 	const int reach = std::max(1, static_cast<int>(std::lround(params.drop_edge_search_m / g.resolution_m)));
-	constexpr int dx[4] = {1, -1, 0, 0}, dy[4] = {0, 0, 1, -1};
+	const auto unknown = [&](size_t n) { return m.labels[n] == code(Label::Unknown); };
 	std::vector<size_t> edges;
 	for (int iy = 0; iy < g.height; ++iy)
 		for (int ix = 0; ix < g.width; ++ix)
 		{
 			if (m.labels[g.linear(ix, iy)] != code(Label::Ground)) continue;
-			bool edge = false;
-			for (int d = 0; d < 4 && !edge; ++d)
-				for (int k = 1; k <= reach; ++k)
+			for (int d = 0; d < 4; ++d)
+			{
+				const auto nc = detail::firstOutwards(g, ix, iy, d, reach, unknown);
+				if (nc && m.labels[*nc] == code(Label::BelowGround))
 				{
-					const int nx = ix + dx[d] * k, ny = iy + dy[d] * k;
-					if (!g.contains(nx, ny)) break;
-					const uint8_t l = m.labels[g.linear(nx, ny)];
-					if (l == code(Label::Unknown)) continue;
-					edge = l == code(Label::BelowGround);
+					edges.push_back(g.linear(ix, iy));
 					break;
 				}
-			if (edge) edges.push_back(g.linear(ix, iy));
+			}
 		}
 	for (size_t c : edges) m.labels[c] = code(Label::DropOffEdge);
 }

@@ -5,14 +5,10 @@
 #include <unordered_map>
 
 #include "AnalysisImpl.h"
+#include "GridScan.h"
 
 namespace lsm::safety::detail
 {
-namespace
-{
-constexpr int kDx[4] = {1, -1, 0, 0}, kDy[4] = {0, 0, 1, -1};
-}
-
 void Analysis::mergeSmallRegions()
 {
 	for (int pass = 0; pass < 2; ++pass)
@@ -155,22 +151,18 @@ void Analysis::buildAdjacency()
 			const size_t c = g_.linear(x, y);
 			if (region_[c] < 0) continue;
 			for (int d = 0; d < 4; ++d)
-				for (int k = 1; k <= gap + 1; ++k)
-				{
-					const int nx = x + kDx[d] * k, ny = y + kDy[d] * k;
-					if (!g_.contains(nx, ny)) break;
-					const size_t nc = g_.linear(nx, ny);
-					if (region_[nc] < 0) continue;	// unobserved: look further
-					if (region_[nc] != region_[c])
-					{
-						const auto key = std::minmax(region_[c], region_[nc]);
-						auto& b = boundaries_[{key.first, key.second}];
-						b.cell_steps.push_back(std::abs(h_[nc] - h_[c]));
-						const double mx = 0.5 * (g_.centreX(x) + g_.centreX(nx)), my = 0.5 * (g_.centreY(y) + g_.centreY(ny));
-						b.plane_steps.push_back(static_cast<float>(std::abs(plane(region_[c], mx, my) - plane(region_[nc], mx, my))));
-					}
-					break;
-				}
+			{
+				// the first observed cell, across unobserved ones
+				const auto n = firstOutwards(g_, x, y, d, gap + 1, [&](size_t i) { return region_[i] < 0; });
+				if (!n || region_[*n] == region_[c]) continue;
+				const size_t nc = *n;
+				const int nx = static_cast<int>(nc % g_.width), ny = static_cast<int>(nc / g_.width);
+				const auto key = std::minmax(region_[c], region_[nc]);
+				auto& b = boundaries_[{key.first, key.second}];
+				b.cell_steps.push_back(std::abs(h_[nc] - h_[c]));
+				const double mx = 0.5 * (g_.centreX(x) + g_.centreX(nx)), my = 0.5 * (g_.centreY(y) + g_.centreY(ny));
+				b.plane_steps.push_back(static_cast<float>(std::abs(plane(region_[c], mx, my) - plane(region_[nc], mx, my))));
+			}
 		}
 }
 }  // namespace lsm::safety::detail

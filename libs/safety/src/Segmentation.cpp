@@ -6,13 +6,13 @@
 #include <limits>
 
 #include "AnalysisImpl.h"
+#include "GridScan.h"
 
 namespace lsm::safety::detail
 {
 namespace
 {
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
-constexpr int kDx[4] = {1, -1, 0, 0}, kDy[4] = {0, 0, 1, -1};
 }  // namespace
 
 Analysis::Analysis(const ColumnSurfaces& cols, const SafetyAnalyzer::Parameters& p) : cols_(cols), p_(p), g_(cols.geom) {}
