@@ -137,6 +137,86 @@ TEST(SegmentationStereo, ViewAngleGateDropsVerticalPlanesSeenAtGrazingAngles)
 	}
 }
 
+namespace
+{
+/** Step 3 on one synthetic segment: `seg` (CV_8U mask) carries the disparities of `plane` plus a
+ * fixed +-noise_px pattern; returns the fitted candidate of that segment. */
+SegmentationStereo::Candidate fitOneSegment(const StereoRig& rig, const cv::Mat& seg, const WorldPlane& plane, double noise_px, double graze_deg)
+{
+	const PlaneBasis basis(rig);
+	const auto dp = basis.toDisparity(plane);
+	EXPECT_TRUE(dp.has_value());
+	cv::Mat labels(seg.size(), CV_32S), disp(seg.size(), CV_32F, cv::Scalar(-1));
+	uint32_t state = 12345;
+	for (int r = 0; r < seg.rows; ++r)
+		for (int c = 0; c < seg.cols; ++c)
+		{
+			labels.at<int>(r, c) = seg.at<uint8_t>(r, c) ? 1 : 0;
+			if (!seg.at<uint8_t>(r, c)) continue;
+			state = state * 1664525u + 1013904223u;	 // fixed pseudo-random noise in [-noise, noise]
+			const double u = (state >> 8) / double(1 << 24) * 2 - 1;
+			disp.at<float>(r, c) = static_cast<float>(dp->at(c, r) + noise_px * u);
+		}
+	ss::SegmentTable t;
+	ss::buildSegmentTable(labels, 2, t);
+	SegmentationStereo::Parameters p;
+	p.fit_facing_graze_deg = graze_deg;
+	return ss::fitSegmentPlanes(t, disp, basis, p)[1];
+}
+
+/** Angle [deg] between the horizontal normals of two vertical planes (orientation only). */
+double normalAngleDeg(const WorldPlane& a, double nx, double ny)
+{
+	return std::acos(std::min(1.0, std::abs(a.nx * nx + a.ny * ny) / std::hypot(a.nx, a.ny) / std::hypot(nx, ny))) * 180 / M_PI;
+}
+}  // namespace
+
+TEST(SegmentationStereo, ThinSegmentGetsThePlaneFacingTheCamera)
+{
+	const auto rig = testdata::renderTwoPlaneScene().rig;  // 320 x 240, 1 m high, pitched 15 deg down
+	// A post 4 m ahead, 2 px wide in the image: a facing plane at depth 4 m plus +-0.4 px noise. Its
+	// disparity barely changes across 2 columns, so the free vertical fit's orientation is noise.
+	cv::Mat seg(rig.height, rig.width, CV_8U, cv::Scalar(0));
+	seg(cv::Rect(160, 30, 2, 150)).setTo(1);
+	// line of sight: the robot-frame ray of column 160.5 (rows do not change its horizontal direction
+	// for a camera pitched about the robot's y axis)
+	const double lat = -(160.5 - rig.cx) / rig.fx;	// robot y per unit forward
+	const double nx = 1 / std::hypot(1.0, lat), ny = lat / std::hypot(1.0, lat);
+	WorldPlane facing;
+	facing.kind = PlaneKind::Vertical;
+	facing.nx = nx, facing.ny = ny, facing.w = -4.0 * nx;  // through (4, 4 lat, .)
+	const auto off = fitOneSegment(rig, seg, facing, 0.4, 0);
+	const auto on = fitOneSegment(rig, seg, facing, 0.4, 30);
+	ASSERT_EQ(on.kind, PlaneKind::Vertical);
+	ASSERT_TRUE(on.world);
+	const double on_deg = normalAngleDeg(*on.world, nx, ny);
+	std::printf("[ measured ] 2 px post: free fit %.1f deg off facing (%s), with the facing test %.2f deg\n",
+				off.world && off.kind == PlaneKind::Vertical ? normalAngleDeg(*off.world, nx, ny) : -1.0, off.kind == PlaneKind::Vertical ? "vertical" : "not vertical", on_deg);
+	EXPECT_LT(on_deg, 0.5);
+	EXPECT_NEAR(-on.world->w, 4.0 * nx, 0.2);  // depth kept: 4 m (0.2 m ~ 0.4 px at 4 m)
+	ASSERT_TRUE(off.world);
+	EXPECT_GT(normalAngleDeg(*off.world, nx, ny), 30.0) << "the failure the test guards against: the free fit turned towards the ray";
+}
+
+TEST(SegmentationStereo, WideGrazingWallKeepsItsOrientation)
+{
+	const auto rig = testdata::renderTwoPlaneScene().rig;
+	// A wall along the robot's path, 1.5 m to its left (y = 1.5, normal (0, 1)), over the left third of
+	// the image: seen at 10-29 deg, below the 30 deg test, but wide, so the facing plane fits it badly.
+	cv::Mat seg(rig.height, rig.width, CV_8U, cv::Scalar(0));
+	seg(cv::Rect(0, 20, 100, 80)).setTo(1);
+	WorldPlane wall;
+	wall.kind = PlaneKind::Vertical;
+	wall.nx = 0, wall.ny = 1, wall.w = -1.5;
+	const auto on = fitOneSegment(rig, seg, wall, 0.3, 30);
+	ASSERT_EQ(on.kind, PlaneKind::Vertical);
+	ASSERT_TRUE(on.world);
+	const double deg = normalAngleDeg(*on.world, 0, 1);
+	std::printf("[ measured ] grazing wall: normal %.2f deg off the truth with the facing test on\n", deg);
+	EXPECT_LT(deg, 2.0);
+	EXPECT_NEAR(std::abs(on.world->w), 1.5, 0.05);
+}
+
 TEST(SegmentationStereo, SupportPrefersTheTruePlane)
 {
 	const auto sc = testdata::renderTwoPlaneScene();
@@ -283,6 +363,13 @@ TEST(SegmentationStereo, ParametersAndFactory)
 	bad("smoothness_weight", "abc");
 	bad("initial_section", "stereo_ss");
 	bad("min_valid_fraction", "1.5");
+	bad("fit_facing_graze_deg", "95");
+	mrpt::config::CConfigFileMemory facing;
+	facing.write("stereo_ss", "fit_facing_graze_deg", 30);
+	SegmentationStereo::Parameters pf;
+	pf.loadFromConfigFile(facing, "stereo_ss");
+	EXPECT_EQ(pf.fit_facing_graze_deg, 30);
+	EXPECT_EQ(from_file.fit_facing_graze_deg, defaults.fit_facing_graze_deg);
 }
 
 }  // namespace lsm::stereo

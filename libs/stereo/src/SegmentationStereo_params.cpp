@@ -22,7 +22,7 @@ void SegmentationStereo::Parameters::loadFromConfigFile(const mrpt::config::CCon
 {
 	requireKnownKeys(cfg, section,
 					 {"method", "initial_method", "initial_section", "plane_model", "segmenter", "seg_sigma", "seg_k", "seg_min_size", "fit_inlier_px",
-					  "fit_ransac_iterations", "fit_irls_iterations", "fit_min_pixels", "fit_min_inlier_fraction", "fit_max_samples", "horizontal_min_m",
+					  "fit_ransac_iterations", "fit_irls_iterations", "fit_min_pixels", "fit_min_inlier_fraction", "fit_max_samples", "fit_facing_graze_deg", "horizontal_min_m",
 					  "horizontal_max_m", "horizontal_step_m", "fronto_step_px", "cluster_height_m", "cluster_angle_deg", "cluster_distance_m",
 					  "cluster_disparity_px", "cluster_slope", "support_threshold", "support_step_px", "cost_truncation", "outside_cost", "initial_weight", "initial_truncation_px",
 					  "cost_sample_step", "smoothness_weight", "max_expansion_cycles", "label_rings", "label_top_support", "min_valid_fraction", "min_view_angle_deg"});
@@ -39,6 +39,7 @@ void SegmentationStereo::Parameters::loadFromConfigFile(const mrpt::config::CCon
 	LSM_LOAD_PARAM(fit_min_pixels);
 	LSM_LOAD_PARAM(fit_min_inlier_fraction);
 	LSM_LOAD_PARAM(fit_max_samples);
+	LSM_LOAD_PARAM(fit_facing_graze_deg);
 	LSM_LOAD_PARAM(horizontal_min_m);
 	LSM_LOAD_PARAM(horizontal_max_m);
 	LSM_LOAD_PARAM(horizontal_step_m);
@@ -80,6 +81,7 @@ void SegmentationStereo::Parameters::validate(const std::string& section) const
 	requireInRange(section, "fit_min_pixels", fit_min_pixels, 3, 1e6);
 	requireInRange(section, "fit_min_inlier_fraction", fit_min_inlier_fraction, 0, 1);
 	requireInRange(section, "fit_max_samples", fit_max_samples, 10, 1e6);
+	requireInRange(section, "fit_facing_graze_deg", fit_facing_graze_deg, 0, 90);
 	requireInRange(section, "horizontal_min_m", horizontal_min_m, -100, 100);
 	requireInRange(section, "horizontal_max_m", horizontal_max_m, horizontal_min_m, 100);
 	requireInRange(section, "horizontal_step_m", horizontal_step_m, 0, 100);
@@ -122,6 +124,7 @@ void SegmentationStereo::Parameters::saveToConfigFile(mrpt::config::CConfigFileB
 	MRPT_SAVE_CONFIG_VAR_COMMENT(fit_min_pixels, "min valid pixels for a fit");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(fit_min_inlier_fraction, "min inlier fraction of a fit");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(fit_max_samples, "valid pixels used per fit");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(fit_facing_graze_deg, "world: vertical fits closer than this to the line of sight become camera-facing unless clearly worse; 0 = off");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(horizontal_min_m, "lowest added horizontal plane [m]");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(horizontal_max_m, "highest added horizontal plane [m]");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(horizontal_step_m, "spacing of added horizontal planes [m]; 0 = none");

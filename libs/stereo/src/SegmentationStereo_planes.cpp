@@ -60,15 +60,38 @@ bool visibleSomewhere(const DisparityPlane& p, int width, int height, double max
 	return p.isFinite() && hi >= 0 && lo <= max_disparity;
 }
 
+/** Step 3's orientation test for a free vertical fit (Parameters::fit_facing_graze_deg): the plane
+ * facing the camera (theta = gamma * the mean horizontal line of sight, one parameter) replaces a
+ * fit that meets the line of sight at less than graze_deg unless the fit's robust cost is lower by
+ * more than inlier_px^2 ln(samples). */
+PlaneFit preferFacing(const std::vector<float>& g, const std::vector<float>& d, const PlaneFit& v, const PlaneFitSettings& fs, double graze_deg, uint32_t seed)
+{
+	double vx = 0, vy = 0;
+	for (size_t i = 0; i + 2 < g.size(); i += 3) vx += g[i], vy += g[i + 1];
+	const double n = std::hypot(vx, vy), tn = std::hypot(v.theta[0], v.theta[1]);
+	if (!(n > 0) || !(tn > 0)) return v;
+	vx /= n, vy /= n;
+	// theta is the plane normal scaled (PlaneModels.h): |n . line of sight| = sin(angle to the plane)
+	if (std::abs(v.theta[0] * vx + v.theta[1] * vy) / tn >= std::sin(graze_deg * M_PI / 180)) return v;
+	std::vector<float> g1(g.size(), 0.0f);
+	for (size_t i = 0; i + 2 < g.size(); i += 3) g1[i] = static_cast<float>(vx * g[i] + vy * g[i + 1]);
+	const auto f = fitPlaneRobust(g1, d, {true, false, false}, fs, seed);
+	if (!f || f->cost > v.cost + fs.inlier_px * fs.inlier_px * std::log(std::max<double>(2, d.size()))) return v;
+	PlaneFit facing = *f;
+	facing.theta = {f->theta[0] * vx, f->theta[0] * vy, 0.0};
+	return facing;
+}
+
 /** The better of the robust fits of a segment's samples for the plane model. */
 std::optional<Candidate> fitSamples(const std::vector<float>& g, const std::vector<float>& d, const PlaneBasis& basis, const PlaneFitSettings& fs,
-									uint32_t seed)
+									double facing_graze_deg, uint32_t seed)
 {
 	Candidate c;
 	if (basis.isWorld())
 	{
 		const auto h = fitPlaneRobust(g, d, {false, false, true}, fs, seed);
-		const auto v = fitPlaneRobust(g, d, {true, true, false}, fs, seed + 1);
+		auto v = fitPlaneRobust(g, d, {true, true, false}, fs, seed + 1);
+		if (v && facing_graze_deg > 0) v = preferFacing(g, d, *v, fs, facing_graze_deg, seed + 2);
 		if (!h && !v) return std::nullopt;
 		const bool useH = h && (!v || h->cost <= v->cost);
 		const PlaneFit& f = useH ? *h : *v;
@@ -162,7 +185,7 @@ std::vector<Candidate> fitSegmentPlanes(const SegmentTable& t, const cv::Mat& di
 			g.insert(g.end(), {static_cast<float>(f[0]), static_cast<float>(f[1]), static_cast<float>(f[2])});
 			d.push_back(disparity.at<float>(t.rows[i], t.cols[i]));
 		}
-		auto c = fitSamples(g, d, basis, fs, static_cast<uint32_t>(s));
+		auto c = fitSamples(g, d, basis, fs, p.fit_facing_graze_deg, static_cast<uint32_t>(s));
 		if (!c) return;
 		c->centroid_c = t.centroid_c[s];
 		c->centroid_r = t.centroid_r[s];

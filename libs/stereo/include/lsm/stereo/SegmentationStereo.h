@@ -78,6 +78,13 @@ class SegmentationStereo : public DisparityAlgorithm
 		int fit_min_pixels = 20;  //!< fewer valid pixels -> no fit for the segment, [3, 1e6]
 		double fit_min_inlier_fraction = 0.4;  //!< fewer inliers -> no fit, [0, 1]
 		int fit_max_samples = 200;	//!< valid pixels used per fit (evenly subsampled), [10, 1e6]
+		/** World mode, not in the paper: a free vertical fit meeting the mean line of sight of the
+		 * segment's samples at less than this angle is replaced by the one-parameter vertical plane
+		 * facing the camera, unless the free fit's robust cost is lower by more than
+		 * fit_inlier_px^2 ln(samples) (the extra parameter's price). A thin segment (a pole) fixes
+		 * its depth but not its plane's orientation; the free fit then tilts towards the line of
+		 * sight, and the pixels that later take that plane land along the ray. 0 = off, [0, 90] */
+		double fit_facing_graze_deg = 0;
 		/** @} */
 		/** @name Step 4: added planes @{ */
 		double horizontal_min_m = -2.0;	 //!< lowest added horizontal plane (world) [m], [-100, 100]
