@@ -139,7 +139,14 @@ print("""## Reading the numbers (CS, December 2026)
   street (reachable through the curb cut in the truth) come out ABOVE / BELOW_GROUND, and walls'
   feet and table undersides cost precision indoors. Rule 7 (GROUND beside BELOW_GROUND ->
   DROP_OFF_EDGE, beyond the paper) raised SS's RC from 83.0 to 85.2 (December 21); SS's planes carry
-  the upper floor over the strip a lip hides, so its edges can lie up to ~0.5 m past the lip.
+  the upper floor over the strip a lip hides, so its edges can lie up to ~0.5 m past the lip. Two
+  more departures (README, SS; December 21, later): thin segments get the vertical plane facing the
+  camera, and segments with under 30 % valid initial disparity get no estimate. Together they took
+  SS from PR 60.7 / RC 85.2 to 64.4 / 86.7 (paper style 66.4 / 83.7 -> 72.1 / 85.0): the sky no
+  longer takes poles' planes (plants' stars of phantom obstacles), at the cost of later labels for
+  far obstacles (fence's and plants' latency of unsafe cells). Which drop-offs SS marks within
+  0.15 m hangs on one or two lip cells: this run gains ramp's 0.35 m drop at 7.9 m and plants' and
+  loses stairs'.
 - **Motion cue** (dense band alignment and parallax-scaled gates, December 15): it detects every
   frontal drop (6 of 6) and no lateral one, as in the paper, localized within 0.05 m except on
   sidewalk, with at most one false drop-off per sequence (the `cs+md` table). It first flags a drop
