@@ -5,6 +5,7 @@ lsm_add_library(safety
     src/Segmentation.cpp
     src/Regions.cpp
     src/Labelling.cpp
+    src/ReachMemory.cpp
     src/ProjectionRules.cpp
     src/MotionFusion.cpp
     src/register.cpp

@@ -6,7 +6,11 @@
 #include <optional>
 #include <random>
 
+#include <mrpt/config/CConfigFileMemory.h>
+
+#include "../common/ConfigErrorOf.h"
 #include "lsm/maps/CLogOddsVoxelMap.h"
+#include "lsm/safety/ReachMemory.h"
 #include "lsm/safety/SafetyAnalyzer.h"
 
 namespace
@@ -284,5 +288,123 @@ TEST(SafetyAnalyzer, NoisyStereoRampThroughTheVoxelMapKeepsItsSlope)
 		const auto c = a.map.geom.cellOf(x, 0.0);
 		EXPECT_NEAR(a.map.slope_deg[a.map.geom.linear(c->ix, c->iy)], 8.0, 2.0) << "x = " << x;
 	}
+}
+/** Robot's floor at 0 up to x = 1.5, an 8 deg ramp to x = 2.5 (rise 0.14 m), upper level beyond.
+ * With `ramp_seen` false the ramp and the floor next to it are unobserved (left the window). */
+Scene rampToUpperLevel(bool ramp_seen, double upper = 0.1405)
+{
+	const double k = std::tan(8.0 * M_PI / 180);
+	return [=](double x, double) {
+		if (!ramp_seen && x > 1.2 && x < 2.7) return std::vector<std::pair<float, float>>{};
+		if (x < 1.5) return floorAt(0.0);
+		if (x < 2.5) return floorAt((x - 1.5) * k);
+		return floorAt(ramp_seen ? 0.1405 : upper);
+	};
+}
+
+SafetyAnalyzer memoryAnalyzer()
+{
+	SafetyAnalyzer an;
+	an.params.prior_seed_fraction = 0.5;
+	return an;
+}
+
+TEST(SafetyAnalyzer, ReachabilityVerdictsPerCell)
+{
+	const auto an = memoryAnalyzer();
+	const auto a = an.analyze(makeColumns(rampToUpperLevel(true)), 0.0, 0.0, 0.0, nullptr);
+	const auto verdict = [&](double x, double y) { const auto c = a.map.geom.cellOf(x, y); return a.reachable[a.map.geom.linear(c->ix, c->iy)]; };
+	EXPECT_EQ(verdict(3.5, 0.0), lsm::safety::SafetyAnalysis::kReached);  // up the ramp
+	const auto b = an.analyze(makeColumns(rampToUpperLevel(false)), 0.0, 0.0, 0.0, nullptr);
+	const auto c = b.map.geom.cellOf(3.5, 0.0), e = b.map.geom.cellOf(2.0, 0.0);
+	EXPECT_EQ(b.reachable[b.map.geom.linear(c->ix, c->iy)], lsm::safety::SafetyAnalysis::kNotReached);
+	EXPECT_EQ(b.reachable[b.map.geom.linear(e->ix, e->iy)], lsm::safety::SafetyAnalysis::kUnobserved);
+}
+
+TEST(SafetyAnalyzer, MemoryKeepsASurfaceReachableAfterItsRampLeftTheWindow)
+{
+	const auto an = memoryAnalyzer();
+	lsm::safety::ReachMemory memory;
+	memory.record(an.analyze(makeColumns(rampToUpperLevel(true)), 0.0, 0.0, 0.0, &memory));
+	EXPECT_EQ(memory.countAt(3.5, 0.0), 1);
+	EXPECT_NEAR(memory.heightAt(3.5, 0.0), 0.1405, 1e-3);
+	EXPECT_EQ(memory.countAt(2.0, 0.0), 1);	 // the ramp
+
+	// The ramp has left the window: without the memory the upper level (0.14 m up) is not ground.
+	const auto cols = makeColumns(rampToUpperLevel(false));
+	EXPECT_NE(an.analyze(cols, 0.0, 0.0, 0.0, nullptr).map.labelAtPoint(3.5, 0.0), Label::Ground);
+	const auto with = an.analyze(cols, 0.0, 0.0, 0.0, &memory);
+	EXPECT_EQ(with.map.labelAtPoint(3.5, 0.0), Label::Ground);
+	EXPECT_EQ(with.map.labelAtPoint(0.5, 0.0), Label::Ground);
+	// Reached through the memory only: not recorded, so the memory cannot feed on itself.
+	memory.record(with);
+	EXPECT_EQ(memory.countAt(3.5, 0.0), 1);
+	EXPECT_EQ(memory.countAt(0.5, 0.0), 2);	 // the robot's own floor, reached directly twice
+
+	// A surface seen now at another height is not the one reached before.
+	EXPECT_NE(an.analyze(makeColumns(rampToUpperLevel(false, 0.30)), 0.0, 0.0, 0.0, &memory).map.labelAtPoint(3.5, 0.0), Label::Ground);
+}
+
+TEST(SafetyAnalyzer, MemoryOfMostlyUnreachedCellsSeedsNothing)
+{
+	const auto an = memoryAnalyzer();
+	lsm::safety::ReachMemory memory;
+	const auto cut = makeColumns(rampToUpperLevel(false));
+	memory.record(an.analyze(makeColumns(rampToUpperLevel(true)), 0.0, 0.0, 0.0, &memory));	// reached once
+	for (int i = 0; i < 3; ++i) memory.record(an.analyze(cut, 0.0, 0.0, 0.0, nullptr));	// then not, three times
+	EXPECT_EQ(memory.countAt(3.5, 0.0), -2);
+	EXPECT_NE(an.analyze(cut, 0.0, 0.0, 0.0, &memory).map.labelAtPoint(3.5, 0.0), Label::Ground);
+	// Off (prior_seed_fraction 0): the memory is ignored.
+	lsm::safety::ReachMemory fresh;
+	fresh.record(an.analyze(makeColumns(rampToUpperLevel(true)), 0.0, 0.0, 0.0, nullptr));
+	SafetyAnalyzer off;
+	EXPECT_NE(off.analyze(cut, 0.0, 0.0, 0.0, &fresh).map.labelAtPoint(3.5, 0.0), Label::Ground);
+}
+
+TEST(ReachMemory, GrowsWithTheWindowAndClampsItsCounts)
+{
+	lsm::safety::ReachMemory memory(3);
+	EXPECT_TRUE(memory.empty());
+	EXPECT_EQ(memory.countAt(0.0, 0.0), 0);
+	lsm::safety::SafetyAnalysis a;
+	a.map.geom = lsm::GridGeometry::covering(0.0, 0.0, 1.0, 1.0, 0.05);
+	a.map.height_m.assign(a.map.geom.cellCount(), 0.02f);
+	a.reachable.assign(a.map.geom.cellCount(), lsm::safety::SafetyAnalysis::kReached);
+	a.reachable[a.map.geom.linear(0, 0)] = lsm::safety::SafetyAnalysis::kNotReached;
+	a.reachable[a.map.geom.linear(1, 0)] = lsm::safety::SafetyAnalysis::kUnobserved;
+	for (int i = 0; i < 5; ++i) memory.record(a);
+	EXPECT_EQ(memory.countAt(0.5, 0.5), 3);	 // clamped at +3
+	EXPECT_EQ(memory.countAt(0.025, 0.025), -3);
+	EXPECT_EQ(memory.countAt(0.075, 0.025), 0);
+	EXPECT_TRUE(std::isnan(memory.heightAt(0.075, 0.025)));
+	EXPECT_FLOAT_EQ(memory.heightAt(0.5, 0.5), 0.02f);
+	// A window 10 m away: the grid grows, on the same lattice, and keeps what it had.
+	a.map.geom = lsm::GridGeometry::covering(-10.0, 5.0, -9.0, 6.0, 0.05);
+	memory.record(a);
+	EXPECT_EQ(memory.countAt(-9.5, 5.5), 1);
+	EXPECT_EQ(memory.countAt(0.5, 0.5), 3);
+	EXPECT_EQ(memory.countAt(0.025, 0.025), -3);
+	EXPECT_LE(memory.geom().origin_x_m, -10.0);
+	EXPECT_NEAR(std::remainder(memory.geom().origin_x_m, 0.05), 0.0, 1e-9);
+}
+TEST(SafetyAnalyzer, ParametersFromTheIniSection)
+{
+	mrpt::config::CConfigFileMemory cfg("[safety]\nprior_seed_fraction = 0.5\nmax_step_m = 0.04\nstart_radius_m = 2.5\n");
+	SafetyAnalyzer::Parameters p;
+	p.loadFromConfigFile(cfg, "safety");
+	EXPECT_DOUBLE_EQ(p.prior_seed_fraction, 0.5);
+	EXPECT_DOUBLE_EQ(p.max_step_m, 0.04);
+	EXPECT_DOUBLE_EQ(p.start_radius_m, 2.5);
+	const auto errorOf = [](const std::string& text) {
+		return lsm::test::configErrorOf([&] {
+			mrpt::config::CConfigFileMemory c(text);
+			SafetyAnalyzer::Parameters q;
+			q.loadFromConfigFile(c, "safety");
+		});
+	};
+	const std::string range = errorOf("[safety]\nprior_seed_fraction = 1.5\n");
+	EXPECT_TRUE(lsm::test::contains(range, "prior_seed_fraction")) << range;
+	const std::string typo = errorOf("[safety]\nprior_seed = 0.5\n");
+	EXPECT_TRUE(lsm::test::contains(typo, "safety") && lsm::test::contains(typo, "prior_seed")) << typo;
 }
 }  // namespace

@@ -56,34 +56,15 @@ void CSafetyGridMap::internal_clear()
 void CSafetyGridMap::ensureCovers(double x0, double y0, double x1, double y1)
 {
 	const auto& g = data_.geom;
-	const double gx1 = g.origin_x_m + g.width * g.resolution_m, gy1 = g.origin_y_m + g.height * g.resolution_m;
-	if (x0 >= g.origin_x_m && y0 >= g.origin_y_m && x1 <= gx1 && y1 <= gy1) return;
-	const double margin = 5.0, r = g.resolution_m;
-	// Keep the cell lattice: new origin = old origin - whole cells.
-	const int add_l = x0 < g.origin_x_m ? static_cast<int>(std::ceil((g.origin_x_m - x0 + margin) / r)) : 0;
-	const int add_b = y0 < g.origin_y_m ? static_cast<int>(std::ceil((g.origin_y_m - y0 + margin) / r)) : 0;
-	const int add_r = x1 > gx1 ? static_cast<int>(std::ceil((x1 - gx1 + margin) / r)) : 0;
-	const int add_t = y1 > gy1 ? static_cast<int>(std::ceil((y1 - gy1 + margin) / r)) : 0;
-	SafetyMapData n;
-	n.geom = g;
-	n.geom.width += add_l + add_r, n.geom.height += add_b + add_t;
-	n.geom.origin_x_m -= add_l * r, n.geom.origin_y_m -= add_b * r;
-	const size_t cells = n.geom.cellCount();
-	n.labels.assign(cells, code(Label::Unknown));
-	n.height_m.assign(cells, kNaN);
-	n.slope_deg.assign(cells, kNaN);
-	n.first_frame.assign(cells, -1);
-	std::vector<int32_t> last(cells, -1);
-	for (int iy = 0; iy < g.height; ++iy)
-		for (int ix = 0; ix < g.width; ++ix)
-		{
-			const size_t from = g.linear(ix, iy), to = n.geom.linear(ix + add_l, iy + add_b);
-			n.labels[to] = data_.labels[from], n.height_m[to] = data_.height_m[from], n.slope_deg[to] = data_.slope_deg[from];
-			n.first_frame[to] = data_.first_frame[from], last[to] = last_frame_[from];
-		}
-	n.method = data_.method, n.frames = data_.frames;
-	data_ = std::move(n);
-	last_frame_.swap(last);
+	if (g.covers(x0, y0, x1, y1)) return;
+	int ax = 0, ay = 0;
+	const GridGeometry n = g.grownToCover(x0, y0, x1, y1, 5.0, ax, ay);  // 5 m margin: few regrowths along a route
+	data_.labels = regridLayer(data_.labels, g, n, ax, ay, code(Label::Unknown));
+	data_.height_m = regridLayer(data_.height_m, g, n, ax, ay, kNaN);
+	data_.slope_deg = regridLayer(data_.slope_deg, g, n, ax, ay, kNaN);
+	data_.first_frame = regridLayer(data_.first_frame, g, n, ax, ay, int32_t{-1});
+	last_frame_ = regridLayer(last_frame_, g, n, ax, ay, int32_t{-1});
+	data_.geom = n;
 }
 
 void CSafetyGridMap::setCell(double x, double y, Label l, float height_m, float slope_deg, int frame)

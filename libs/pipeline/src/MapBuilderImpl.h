@@ -9,6 +9,7 @@
 #include "lsm/pipeline/MapBuilder.h"
 #include "lsm/motion/MotionDropOffDetector.h"
 #include "lsm/safety/ProjectionRules.h"
+#include "lsm/safety/ReachMemory.h"
 #include "lsm/safety/SafetyAnalyzer.h"
 #include "lsm/stereo/DisparityAlgorithm.h"
 #include "lsm/stereo/DisparityToPoints.h"
@@ -40,6 +41,7 @@ struct MapBuilder::Impl
 	std::vector<StereoWorker> workers;	//!< [build] stereo_jobs of them
 	std::unique_ptr<stereo::DisparityToPoints> to_points;
 	safety::SafetyAnalyzer analyzer;  //!< cs: the 2009 analysis
+	safety::ReachMemory reach_memory;	 //!< the analysis' reachability verdicts over the run (prior_seed_fraction)
 	safety::ProjectionRules projection;	 //!< ss: the 2008 §VI rules
 	std::unique_ptr<motion::MotionDropOffDetector> md;	//!< md, cs+md, ss+md
 	std::vector<uint8_t> kinds;	 //!< ss: plane kind per 3D point (scratch)

@@ -153,7 +153,9 @@ void MapBuilder::runSafety(const mrpt::poses::CPose3D& T, int frame)
 			return uses_ss_ ? safety::SafetyAnalyzer::extractColumns(*evidence_) : safety::SafetyAnalyzer::extractColumns(*voxels_);
 		}();
 		StageTimer::Scope a(timer_, "safety_analysis");
-		auto analysis = impl_->analyzer.analyze(cols, T.x(), T.y(), T.z());
+		const bool memory = impl_->analyzer.params.prior_seed_fraction > 0;
+		auto analysis = impl_->analyzer.analyze(cols, T.x(), T.y(), T.z(), memory ? &impl_->reach_memory : nullptr);
+		if (memory) impl_->reach_memory.record(analysis);
 		local_ = std::move(analysis.map);
 	}
 	StageTimer::Scope u(timer_, "safety_update");

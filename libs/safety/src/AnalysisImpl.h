@@ -11,7 +11,7 @@ class Analysis
 {
    public:
 	Analysis(const ColumnSurfaces& cols, const SafetyAnalyzer::Parameters& p);
-	SafetyAnalysis run(double robot_x, double robot_y, double z_ground);
+	SafetyAnalysis run(double robot_x, double robot_y, double z_ground, const ReachMemory* memory = nullptr);
 
    private:
 	void chooseSurfaces();
@@ -22,7 +22,8 @@ class Analysis
 	void fitPlanes();
 	void markBlurredSteps();
 	void buildAdjacency();
-	void reachability(double rx, double ry, double z_ground);
+	void reachability(double rx, double ry, double z_ground, const ReachMemory* memory);
+	std::vector<int> memorySeeds(const ReachMemory& memory) const;
 	void referenceHeights(double z_ground);
 	void label();
 	void dropEdges();
@@ -35,6 +36,7 @@ class Analysis
 	std::vector<float> h_;	//!< chosen (lowest traversable) surface height per cell, NaN = none
 	std::vector<int> region_;  //!< region per cell, -1 = none
 	std::vector<Region> regions_;
+	std::vector<char> direct_;	//!< per region: reached from the robot's start region (not from memory seeds)
 	struct Boundary
 	{
 		std::vector<float> cell_steps;	//!< |h| differences of the cell pairs along the boundary

@@ -6,14 +6,21 @@
 
 #include "AnalysisImpl.h"
 #include "GridScan.h"
+#include "lsm/safety/ReachMemory.h"
 
 namespace lsm::safety
 {
 SafetyAnalysis SafetyAnalyzer::analyze(const ColumnSurfaces& cols, double rx, double ry, double z_ground) const
 {
-	detail::Analysis a(cols, params);
-	return a.run(rx, ry, z_ground);
+	return analyze(cols, rx, ry, z_ground, nullptr);
 }
+
+SafetyAnalysis SafetyAnalyzer::analyze(const ColumnSurfaces& cols, double rx, double ry, double z_ground, const ReachMemory* memory) const
+{
+	detail::Analysis a(cols, params);
+	return a.run(rx, ry, z_ground, memory);
+}
+
 }  // namespace lsm::safety
 
 namespace lsm::safety::detail
@@ -23,22 +30,51 @@ namespace
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 }  // namespace
 
-SafetyAnalysis Analysis::run(double rx, double ry, double z_ground)
+SafetyAnalysis Analysis::run(double rx, double ry, double z_ground, const ReachMemory* memory)
 {
 	chooseSurfaces();
 	segment();
 	buildAdjacency();
-	reachability(rx, ry, z_ground);
+	reachability(rx, ry, z_ground, memory);
 	referenceHeights(z_ground);
 	label();
 	removeSmallPatches(Label::BelowGround, p_.min_below_cells);
 	removeSmallPatches(Label::AboveGround, p_.min_above_cells);
 	dropEdges();
+	out_.reachable.assign(g_.cellCount(), SafetyAnalysis::kUnobserved);
+	for (size_t c = 0; c < g_.cellCount(); ++c)
+	{
+		if (cols_.columns[c].empty()) continue;
+		const int r = region_[c];
+		out_.reachable[c] = r < 0 || !regions_[r].reachable ? SafetyAnalysis::kNotReached : direct_[r] ? SafetyAnalysis::kReached : SafetyAnalysis::kReachedFromMemory;
+	}
 	out_.regions = regions_;
 	return std::move(out_);
 }
 
-void Analysis::reachability(double rx, double ry, double z_ground)
+std::vector<int> Analysis::memorySeeds(const ReachMemory& memory) const
+{
+	// Per region: its cells the memory has a verdict for, and those of them reached more often
+	// than not at the region's current height.
+	std::vector<int> known(regions_.size(), 0), reached(regions_.size(), 0), seeds;
+	for (int y = 0; y < g_.height; ++y)
+		for (int x = 0; x < g_.width; ++x)
+		{
+			const size_t c = g_.linear(x, y);
+			const int r = region_[c];
+			if (r < 0 || regions_[r].reachable) continue;
+			const int n = memory.countAt(g_.centreX(x), g_.centreY(y));
+			if (n == 0) continue;
+			++known[r];
+			if (n > 0 && std::abs(memory.heightAt(g_.centreX(x), g_.centreY(y)) - h_[c]) <= p_.max_step_m) ++reached[r];
+		}
+	for (size_t r = 0; r < regions_.size(); ++r)
+		if (regions_[r].traversable && regions_[r].cells >= p_.min_propagate_cells && reached[r] >= p_.min_propagate_cells && reached[r] >= p_.prior_seed_fraction * known[r])
+			seeds.push_back(static_cast<int>(r));
+	return seeds;
+}
+
+void Analysis::reachability(double rx, double ry, double z_ground, const ReachMemory* memory)
 {
 	// Seeds: traversable regions with enough cells within start_radius_m of the robot whose mean
 	// height there is the robot's ground (not the plane extrapolated to the robot: a small, slightly
@@ -84,18 +120,30 @@ void Analysis::reachability(double rx, double ry, double z_ground)
 		adj[key.first].emplace_back(key.second, med);
 		adj[key.second].emplace_back(key.first, med);
 	}
-	while (!q.empty())
+	auto propagate = [&] {
+		while (!q.empty())
+		{
+			const int r = q.front();
+			q.pop_front();
+			for (const auto& [n, step] : adj[r])
+				if (!regions_[n].reachable && regions_[n].traversable && regions_[n].cells >= p_.min_region_cells && step <= p_.max_step_m)
+				{
+					// Small fragments are reached but do not pass reachability on: a chain of them
+					// (stereo's blurred lip of a drop) would otherwise lead down to the lower level.
+					regions_[n].reachable = true;
+					if (regions_[n].cells >= p_.min_propagate_cells) q.push_back(n);
+				}
+		}
+	};
+	propagate();
+	direct_.assign(regions_.size(), 0);
+	for (size_t r = 0; r < regions_.size(); ++r) direct_[r] = regions_[r].reachable;
+	// Then from the regions the run's memory says were reached (their connection may have left
+	// the window); what these reach is not recorded as reached (ReachMemory).
+	if (memory && p_.prior_seed_fraction > 0 && !memory->empty())
 	{
-		const int r = q.front();
-		q.pop_front();
-		for (const auto& [n, step] : adj[r])
-			if (!regions_[n].reachable && regions_[n].traversable && regions_[n].cells >= p_.min_region_cells && step <= p_.max_step_m)
-			{
-				// Small fragments are reached but do not pass reachability on: a chain of them
-				// (stereo's blurred lip of a drop) would otherwise lead down to the lower level.
-				regions_[n].reachable = true;
-				if (regions_[n].cells >= p_.min_propagate_cells) q.push_back(n);
-			}
+		for (int r : memorySeeds(*memory)) regions_[r].reachable = true, q.push_back(r);
+		propagate();
 	}
 }
 

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstddef>
 #include <optional>
+#include <vector>
 
 namespace lsm
 {
@@ -52,6 +53,35 @@ struct GridGeometry
 		if (!contains(ix, iy)) return std::nullopt;
 		return CellIndex{ix, iy};
 	}
+	/** Whether [x0,x1] x [y0,y1] lies inside the grid. */
+	bool covers(double x0, double y0, double x1, double y1) const
+	{
+		return x0 >= origin_x_m && y0 >= origin_y_m && x1 <= origin_x_m + width * resolution_m && y1 <= origin_y_m + height * resolution_m;
+	}
+	/** The grid grown by whole cells (same lattice) so it covers [x0,x1] x [y0,y1] with margin_m
+	 * to spare on each side it grows; add_x, add_y = cells added on the west and south sides. */
+	GridGeometry grownToCover(double x0, double y0, double x1, double y1, double margin_m, int& add_x, int& add_y) const
+	{
+		const double r = resolution_m, gx1 = origin_x_m + width * r, gy1 = origin_y_m + height * r;
+		auto cells = [&](double d) { return d > 0 ? static_cast<int>(std::ceil((d + margin_m) / r)) : 0; };
+		add_x = cells(origin_x_m - x0), add_y = cells(origin_y_m - y0);
+		GridGeometry n = *this;
+		n.width += add_x + cells(x1 - gx1), n.height += add_y + cells(y1 - gy1);
+		n.origin_x_m -= add_x * r, n.origin_y_m -= add_y * r;
+		return n;
+	}
 };
+
+/** A layer of grid `from` copied into the grown grid `to` (GridGeometry::grownToCover), new cells
+ * set to `fill`. */
+template <class T>
+std::vector<T> regridLayer(const std::vector<T>& v, const GridGeometry& from, const GridGeometry& to, int add_x, int add_y, T fill)
+{
+	std::vector<T> out(to.cellCount(), fill);
+	if (v.size() != from.cellCount()) return out;
+	for (int iy = 0; iy < from.height; ++iy)
+		for (int ix = 0; ix < from.width; ++ix) out[to.linear(ix + add_x, iy + add_y)] = v[from.linear(ix, iy)];
+	return out;
+}
 
 }  // namespace lsm

@@ -31,6 +31,8 @@ class CEvidenceVoxelMap;
 
 namespace lsm::safety
 {
+class ReachMemory;
+
 struct Region
 {
 	int id = 0;
@@ -51,6 +53,12 @@ struct SafetyAnalysis
 	SafetyMapData map;	//!< labels, height, slope over the voxel window
 	std::vector<Region> regions;
 	int start_regions = 0;	//!< regions the robot stands on / starts from
+	/** Per window cell, the reachability verdict: one of the codes below. */
+	std::vector<uint8_t> reachable;
+	static constexpr uint8_t kNotReached = 0;  //!< observed, in no reachable region
+	static constexpr uint8_t kReached = 1;	//!< in a region reached from the robot's start region
+	static constexpr uint8_t kReachedFromMemory = 2;  //!< reached only from ReachMemory's seeds
+	static constexpr uint8_t kUnobserved = 255;
 };
 
 class SafetyAnalyzer
@@ -78,6 +86,12 @@ class SafetyAnalyzer
 		int min_above_cells = 3;  //!< smaller ABOVE_GROUND patches are noise -> UNKNOWN
 		int slope_window_cells = 4;	 //!< half-size of the local slope window [cells] (9 x 9 cells: stereo height noise)
 		double start_radius_m = 3.0;  //!< reachability starts from the region with the most cells within this radius at the robot's height
+		/** With the run's ReachMemory given to analyze(): a region also starts reachability when,
+		 * of its cells the memory has a verdict for, at least this fraction (and at least
+		 * min_propagate_cells) were reached more often than not, at its height (within
+		 * max_step_m). The path that made a surface reachable may have left the window; 0 = off
+		 * (the 2009 paper). */
+		double prior_seed_fraction = 0.0;
 
 		void loadFromConfigFile(const mrpt::config::CConfigFileBase& cfg, const std::string& section) override;
 		void saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const override;
@@ -93,6 +107,8 @@ class SafetyAnalyzer
 	static ColumnSurfaces extractColumns(const CEvidenceVoxelMap& map);
 	/** Steps 2-4 for a robot standing at (x, y) on ground at height z_ground. */
 	SafetyAnalysis analyze(const ColumnSurfaces& cols, double robot_x, double robot_y, double z_ground = 0.0) const;
+	/** The same, with the run's reachability memory (prior_seed_fraction; nullptr = none). */
+	SafetyAnalysis analyze(const ColumnSurfaces& cols, double robot_x, double robot_y, double z_ground, const ReachMemory* memory) const;
 };
 
 }  // namespace lsm::safety
