@@ -26,7 +26,7 @@ RUNS=("bm|bm|config/stereo-bm.ini|" "sgbm|sgbm|config/build-cs.ini|")
 if "$BIN/lsm-eval" disparity --list-methods | grep -qx ss; then
   # Middlebury has no camera rig: SS fits general disparity planes (plane_model = disparity).
   # ss-middlebury: the Middlebury settings given in the comments of config/build-ss.ini (one set for all four scenes).
-  SS_MB="--set plane_model=disparity --set seg_k=60 --set seg_min_size=20 --set fit_inlier_px=0.5 --set fit_ransac_iterations=24 --set fit_max_samples=400 --set support_step_px=4 --set cost_sample_step=1 --set max_expansion_cycles=3 --set label_rings=0 --set stereo_cs/min_texture=0 --set stereo_cs/pad_left_border=true --set stereo_cs/uniqueness_ratio=20"
+  SS_MB="--set plane_model=disparity --set seg_k=60 --set seg_min_size=20 --set fit_inlier_px=0.5 --set fit_ransac_iterations=24 --set fit_max_samples=400 --set support_step_px=4 --set cost_sample_step=1 --set max_expansion_cycles=3 --set label_rings=0 --set stereo_cs/min_texture=0 --set stereo_cs/pad_left_border=true --set stereo_cs/uniqueness_ratio=20 --set min_valid_fraction=0"
   if [ -f "$SS_CONFIG" ]; then RUNS+=("ss|ss|${SS_CONFIG#"$ROOT/"}|--set plane_model=disparity" "ss-middlebury|ss|${SS_CONFIG#"$ROOT/"}|$SS_MB")
   else echo "disparity_results: ss is registered but $SS_CONFIG does not exist; skipping ss"; fi
 fi
@@ -72,7 +72,11 @@ p("Made by `scripts/disparity_results.sh` (lsm-eval disparity). Bad pixels: |d_e
 p("a pixel without an estimate counts as bad. Each scene searches its own disparity range (info.txt ndisp,")
 p("rounded up to a multiple of 16). Published figures: ../shared/data/README.md (Middlebury v2 table).")
 p("`-middlebury` rows: the shipped section with `min_texture = 0` (noise-free images; the shipped threshold")
-p("is set for camera noise) and `pad_left_border = true` (the benchmark scores the leftmost columns).")
+p("is set for camera noise) and `pad_left_border = true` (the benchmark scores the leftmost columns);")
+p("`ss-middlebury` also takes the Middlebury settings in the comments of build-ss.ini. The `ss` row is")
+p("build-ss.ini as shipped, whose `min_valid_fraction = 0.3` leaves segments with under 30 % valid")
+p("initial disparity without an estimate (against phantom obstacles from the sky on a robot; here they")
+p("count as bad pixels, hence its coverage under 100 %).")
 p()
 p("## nonocc bad pixels [%]")
 p()
