@@ -389,12 +389,13 @@ TEST(ReachMemory, GrowsWithTheWindowAndClampsItsCounts)
 }
 TEST(SafetyAnalyzer, ParametersFromTheIniSection)
 {
-	mrpt::config::CConfigFileMemory cfg("[safety]\nprior_seed_fraction = 0.5\nmax_step_m = 0.04\nstart_radius_m = 2.5\n");
+	mrpt::config::CConfigFileMemory cfg("[safety]\nprior_seed_fraction = 0.5\nmax_step_m = 0.04\nstart_radius_m = 2.5\nincline_excess_m = 0.04\n");
 	SafetyAnalyzer::Parameters p;
 	p.loadFromConfigFile(cfg, "safety");
 	EXPECT_DOUBLE_EQ(p.prior_seed_fraction, 0.5);
 	EXPECT_DOUBLE_EQ(p.max_step_m, 0.04);
 	EXPECT_DOUBLE_EQ(p.start_radius_m, 2.5);
+	EXPECT_DOUBLE_EQ(p.incline_excess_m, 0.04);
 	const auto errorOf = [](const std::string& text) {
 		return lsm::test::configErrorOf([&] {
 			mrpt::config::CConfigFileMemory c(text);
@@ -404,7 +405,48 @@ TEST(SafetyAnalyzer, ParametersFromTheIniSection)
 	};
 	const std::string range = errorOf("[safety]\nprior_seed_fraction = 1.5\n");
 	EXPECT_TRUE(lsm::test::contains(range, "prior_seed_fraction")) << range;
+	EXPECT_TRUE(lsm::test::contains(errorOf("[safety]\nincline_excess_m = -0.1\n"), "incline_excess_m"));
 	const std::string typo = errorOf("[safety]\nprior_seed = 0.5\n");
 	EXPECT_TRUE(lsm::test::contains(typo, "safety") && lsm::test::contains(typo, "prior_seed")) << typo;
+}
+TEST(SafetyAnalyzer, InclineSpanExcessComparesTheCellsWithTheirPlane)
+{
+	// A plane: 101 cells 0.01 m apart along the gradient of a 5.71 deg (0.1 m/m) incline. Span
+	// (5th-95th percentile) = h[95] - h[5] = 0.090 m; rise = 0.1 * (0.90 + 0.05) = 0.095 m.
+	std::vector<float> h, along;
+	for (int i = 0; i <= 100; ++i) along.push_back(0.01f * i), h.push_back(0.001f * i);
+	const double slope = std::atan(0.1) * 180 / M_PI;
+	auto h1 = h, a1 = along;
+	EXPECT_NEAR(SafetyAnalyzer::inclineSpanExcess(h1, a1, slope, 0.05), 0.090 - 0.095, 1e-6);
+	// The same positions with the heights of a blurred lip: half the cells at 0, half at -0.12 m,
+	// interleaved (no trend a plane could take): span 0.12 m, excess 0.12 - 0.095 = 0.025 m.
+	std::vector<float> mixed;
+	for (int i = 0; i <= 100; ++i) mixed.push_back(i % 2 ? 0.0f : -0.12f);
+	auto a2 = along;
+	EXPECT_NEAR(SafetyAnalyzer::inclineSpanExcess(mixed, a2, slope, 0.05), 0.025, 1e-6);
+	// Shallower fit (2 deg) over the same band: rise 0.0332 m, excess 0.0868 m.
+	auto m3 = mixed, a3 = along;
+	EXPECT_NEAR(SafetyAnalyzer::inclineSpanExcess(m3, a3, 2.0, 0.05), 0.12 - std::tan(2.0 * M_PI / 180) * 0.95, 1e-6);
+	std::vector<float> none;
+	EXPECT_EQ(SafetyAnalyzer::inclineSpanExcess(none, none, 5.0, 0.05), 0.0);
+}
+
+TEST(SafetyAnalyzer, InclineExcessTestKeepsRampsGround)
+{
+	SafetyAnalyzer an;
+	an.params.incline_excess_m = 0.04;
+	const double k = std::tan(8.0 * M_PI / 180);
+	const auto a = an.analyze(makeColumns([&](double x, double) { return floorAt(x > 1.5 ? (x - 1.5) * k : 0.0); }), 0.0, 0.0, 0.0);
+	EXPECT_EQ(a.map.labelAtPoint(3.5, 0.0), Label::Ground);
+	const auto c = a.map.geom.cellOf(3.5, 0.0);
+	EXPECT_NEAR(a.map.slope_deg[a.map.geom.linear(c->ix, c->iy)], 8.0, 1.0);
+	// A 6 deg ramp under +-1 cm of noise (hash of the cell) stays ground too.
+	const double k6 = std::tan(6.0 * M_PI / 180);
+	const auto b = an.analyze(makeColumns([&](double x, double y) {
+		const double n = 0.01 * std::sin(12.9898 * x + 78.233 * y) * std::cos(39.3468 * x * y);
+		return floorAt((x > 1.5 ? (x - 1.5) * k6 : 0.0) + n);
+	}), 0.0, 0.0, 0.0);
+	EXPECT_EQ(b.map.labelAtPoint(3.5, 0.5), Label::Ground);
+	EXPECT_EQ(b.map.labelAtPoint(4.5, -1.0), Label::Ground);
 }
 }  // namespace

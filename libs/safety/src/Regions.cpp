@@ -87,6 +87,7 @@ void Analysis::fitPlanes()
 		}
 	for (size_t r = 0; r < regions_.size(); ++r) regions_[r].rms_m = std::sqrt(sse[r] / std::max(1, regions_[r].cells));
 	markBlurredSteps();
+	if (p_.incline_excess_m > 0) markNonPlanarInclines();
 }
 
 void Analysis::markBlurredSteps()
@@ -135,6 +136,51 @@ void Analysis::markBlurredSteps()
 		const double len = along[(along.size() * 95) / 100] - along[(along.size() * 5) / 100] + g_.resolution_m;
 		const double rise = std::tan(R.slope_deg * M_PI / 180) * len;
 		if (len < p_.min_incline_length_m && rise > p_.max_step_m) R.traversable = false, R.blurred_step = true;
+	}
+}
+
+}  // namespace lsm::safety::detail
+
+namespace lsm::safety
+{
+double SafetyAnalyzer::inclineSpanExcess(std::vector<float>& heights, std::vector<float>& along, double slope_deg, double cell_m)
+{
+	if (heights.empty() || along.empty()) return 0.0;
+	auto range = [](std::vector<float>& v) {
+		std::sort(v.begin(), v.end());
+		return static_cast<double>(v[(v.size() * 95) / 100] - v[(v.size() * 5) / 100]);
+	};
+	const double span = range(heights);
+	return span - std::tan(slope_deg * M_PI / 180) * (range(along) + cell_m);
+}
+}  // namespace lsm::safety
+
+namespace lsm::safety::detail
+{
+void Analysis::markNonPlanarInclines()
+{
+	// A plane's cells span, in height, its slope times their extent along its gradient (plus noise).
+	// A drop's lip that stereo blurred, fitted by one plane, spans much more: its cells keep the two
+	// levels while the fit over the band is shallow (auditorium: 3-4 deg fits spanning 9 cm, where
+	// the ramps' spans match their planes to 2 cm).
+	std::vector<std::vector<size_t>> cells(regions_.size());
+	for (size_t c = 0; c < g_.cellCount(); ++c)
+		if (region_[c] >= 0) cells[region_[c]].push_back(c);
+	std::vector<float> h, along;
+	for (size_t r = 0; r < regions_.size(); ++r)
+	{
+		auto& R = regions_[r];
+		if (!R.traversable || R.slope_deg < p_.level_slope_deg || R.cells < p_.min_propagate_cells) continue;
+		const double n = std::hypot(R.a, R.b);
+		if (n <= 0) continue;
+		h.clear(), along.clear();
+		for (size_t c : cells[r])
+		{
+			const int x = static_cast<int>(c % g_.width), y = static_cast<int>(c / g_.width);
+			h.push_back(h_[c]);
+			along.push_back(static_cast<float>((R.a * g_.centreX(x) + R.b * g_.centreY(y)) / n));
+		}
+		if (SafetyAnalyzer::inclineSpanExcess(h, along, R.slope_deg, g_.resolution_m) > p_.incline_excess_m) R.traversable = false, R.blurred_step = true;
 	}
 }
 

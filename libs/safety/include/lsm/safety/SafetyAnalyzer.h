@@ -75,6 +75,10 @@ class SafetyAnalyzer
 		double slope_tolerance_deg = 1.5;  //!< a fitted slope may exceed max_slope_deg by this (noise) [deg]
 		double level_slope_deg = 3.0;  //!< below this a surface is level ground
 		double min_incline_length_m = 0.8;  //!< shorter runs of incline cells rising > max_step_m are blurred steps (0 = off) [m]
+		/** An incline region (at least min_propagate_cells) whose cells' height range (5th-95th
+		 * percentile) exceeds its plane's rise over their extent along the gradient by more than
+		 * this is a blurred step, not a ramp (0 = off) [m]. */
+		double incline_excess_m = 0.0;
 		double obstacle_min_height_m = 0.10;
 		double drop_min_m = 0.10;
 		double drop_search_m = 0.6;	 //!< look this far across unobserved cells for a lower surface [m]
@@ -105,6 +109,10 @@ class SafetyAnalyzer
 	 * plane on a cell boundary, split between two cells, gets the boundary's height); a top cell
 	 * with vertical evidence only gets its centre; x, y are the cell centre. */
 	static ColumnSurfaces extractColumns(const CEvidenceVoxelMap& map);
+	/** Height span of a region's cells (5th-95th percentile of `heights`) minus the rise of its
+	 * plane (tan(slope) times the 5th-95th percentile extent of `along`, the cells' positions
+	 * along the gradient, plus one cell): incline_excess_m's test. Sorts both vectors. */
+	static double inclineSpanExcess(std::vector<float>& heights, std::vector<float>& along, double slope_deg, double cell_m);
 	/** Steps 2-4 for a robot standing at (x, y) on ground at height z_ground. */
 	SafetyAnalysis analyze(const ColumnSurfaces& cols, double robot_x, double robot_y, double z_ground = 0.0) const;
 	/** The same, with the run's reachability memory (prior_seed_fraction; nullptr = none). */
