@@ -389,13 +389,14 @@ TEST(ReachMemory, GrowsWithTheWindowAndClampsItsCounts)
 }
 TEST(SafetyAnalyzer, ParametersFromTheIniSection)
 {
-	mrpt::config::CConfigFileMemory cfg("[safety]\nprior_seed_fraction = 0.5\nmax_step_m = 0.04\nstart_radius_m = 2.5\nincline_excess_m = 0.04\n");
+	mrpt::config::CConfigFileMemory cfg("[safety]\nprior_seed_fraction = 0.5\nmax_step_m = 0.04\nstart_radius_m = 2.5\nincline_excess_m = 0.04\nlevel_excess_m = 0.06\n");
 	SafetyAnalyzer::Parameters p;
 	p.loadFromConfigFile(cfg, "safety");
 	EXPECT_DOUBLE_EQ(p.prior_seed_fraction, 0.5);
 	EXPECT_DOUBLE_EQ(p.max_step_m, 0.04);
 	EXPECT_DOUBLE_EQ(p.start_radius_m, 2.5);
 	EXPECT_DOUBLE_EQ(p.incline_excess_m, 0.04);
+	EXPECT_DOUBLE_EQ(p.level_excess_m, 0.06);
 	const auto errorOf = [](const std::string& text) {
 		return lsm::test::configErrorOf([&] {
 			mrpt::config::CConfigFileMemory c(text);
@@ -427,8 +428,31 @@ TEST(SafetyAnalyzer, InclineSpanExcessComparesTheCellsWithTheirPlane)
 	// Shallower fit (2 deg) over the same band: rise 0.0332 m, excess 0.0868 m.
 	auto m3 = mixed, a3 = along;
 	EXPECT_NEAR(SafetyAnalyzer::inclineSpanExcess(m3, a3, 2.0, 0.05), 0.12 - std::tan(2.0 * M_PI / 180) * 0.95, 1e-6);
+	// Level (0 deg): the excess is the span.
+	auto m4 = mixed, a4 = along;
+	EXPECT_NEAR(SafetyAnalyzer::inclineSpanExcess(m4, a4, 0.0, 0.05), 0.12, 1e-6);
 	std::vector<float> none;
 	EXPECT_EQ(SafetyAnalyzer::inclineSpanExcess(none, none, 5.0, 0.05), 0.0);
+}
+
+TEST(SafetyAnalyzer, LevelSpanTestSparesTheRegionTheRobotStandsOn)
+{
+	// A level floor whose cells alternate between 0 and 3.5 cm (a checkerboard: one region, span
+	// 3.5 cm), a step 0.2 m down beyond x = 3.
+	const Scene s = [](double x, double y) {
+		if (x > 3.0) return floorAt(-0.2);
+		const int k = static_cast<int>(std::floor(x / 0.05)) + static_cast<int>(std::floor(y / 0.05));
+		return floorAt(k % 2 ? 0.035 : 0.0);
+	};
+	SafetyAnalyzer an;
+	an.params.level_excess_m = 0.02;  // below the floor's span: the floor fails the test
+	const auto a = an.analyze(makeColumns(s), 0.0, 0.0, 0.0);
+	EXPECT_EQ(a.map.labelAtPoint(1.0, 0.0), Label::Ground);
+	EXPECT_EQ(a.map.labelAtPoint(3.5, 0.0), Label::BelowGround);
+	EXPECT_EQ(a.map.labelAtPoint(2.975, 0.0), Label::DropOffEdge);	// the lip of a reachable floor
+	bool flagged = false;
+	for (const auto& r : a.regions) flagged = flagged || (r.blurred_step && r.reachable);
+	EXPECT_TRUE(flagged);  // the robot's floor failed the test and was still reached
 }
 
 TEST(SafetyAnalyzer, InclineExcessTestKeepsRampsGround)

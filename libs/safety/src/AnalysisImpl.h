@@ -21,7 +21,7 @@ class Analysis
 	void mergeSmallRegions();
 	void fitPlanes();
 	void markBlurredSteps();
-	void markNonPlanarInclines();
+	void markNonPlanarRegions();
 	void buildAdjacency();
 	void reachability(double rx, double ry, double z_ground, const ReachMemory* memory);
 	std::vector<int> memorySeeds(const ReachMemory& memory) const;

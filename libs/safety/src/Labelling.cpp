@@ -99,7 +99,8 @@ void Analysis::reachability(double rx, double ry, double z_ground, const ReachMe
 	int seed = -1;
 	for (size_t r = 0; r < regions_.size(); ++r)
 	{
-		if (!regions_[r].traversable || cnt[r] < p_.min_region_cells) continue;
+		// (a region the excess tests call a blurred step may still be the one the robot is on)
+		if (!(regions_[r].traversable || regions_[r].blurred_step) || cnt[r] < p_.min_region_cells) continue;
 		if (std::abs(sum[r] / cnt[r] - z_ground) > p_.max_step_m + 0.02) continue;
 		if (seed < 0 || cnt[r] > cnt[seed]) seed = static_cast<int>(r);
 	}

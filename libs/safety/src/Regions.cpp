@@ -87,7 +87,7 @@ void Analysis::fitPlanes()
 		}
 	for (size_t r = 0; r < regions_.size(); ++r) regions_[r].rms_m = std::sqrt(sse[r] / std::max(1, regions_[r].cells));
 	markBlurredSteps();
-	if (p_.incline_excess_m > 0) markNonPlanarInclines();
+	if (p_.incline_excess_m > 0 || p_.level_excess_m > 0) markNonPlanarRegions();
 }
 
 void Analysis::markBlurredSteps()
@@ -157,12 +157,13 @@ double SafetyAnalyzer::inclineSpanExcess(std::vector<float>& heights, std::vecto
 
 namespace lsm::safety::detail
 {
-void Analysis::markNonPlanarInclines()
+void Analysis::markNonPlanarRegions()
 {
 	// A plane's cells span, in height, its slope times their extent along its gradient (plus noise).
 	// A drop's lip that stereo blurred, fitted by one plane, spans much more: its cells keep the two
-	// levels while the fit over the band is shallow (auditorium: 3-4 deg fits spanning 9 cm, where
-	// the ramps' spans match their planes to 2 cm).
+	// levels while the fit over the band is shallow or level (auditorium: 3-4 deg fits spanning 9 cm,
+	// where the ramps' spans match their planes to 2 cm). Such a region does not carry reachability
+	// and its cells are labelled by their own heights.
 	std::vector<std::vector<size_t>> cells(regions_.size());
 	for (size_t c = 0; c < g_.cellCount(); ++c)
 		if (region_[c] >= 0) cells[region_[c]].push_back(c);
@@ -170,17 +171,17 @@ void Analysis::markNonPlanarInclines()
 	for (size_t r = 0; r < regions_.size(); ++r)
 	{
 		auto& R = regions_[r];
-		if (!R.traversable || R.slope_deg < p_.level_slope_deg || R.cells < p_.min_propagate_cells) continue;
+		const double limit = R.slope_deg < p_.level_slope_deg ? p_.level_excess_m : p_.incline_excess_m;
+		if (!R.traversable || limit <= 0 || R.cells < p_.min_propagate_cells) continue;
 		const double n = std::hypot(R.a, R.b);
-		if (n <= 0) continue;
 		h.clear(), along.clear();
 		for (size_t c : cells[r])
 		{
 			const int x = static_cast<int>(c % g_.width), y = static_cast<int>(c / g_.width);
 			h.push_back(h_[c]);
-			along.push_back(static_cast<float>((R.a * g_.centreX(x) + R.b * g_.centreY(y)) / n));
+			along.push_back(n > 0 ? static_cast<float>((R.a * g_.centreX(x) + R.b * g_.centreY(y)) / n) : 0.0f);
 		}
-		if (SafetyAnalyzer::inclineSpanExcess(h, along, R.slope_deg, g_.resolution_m) > p_.incline_excess_m) R.traversable = false, R.blurred_step = true;
+		if (SafetyAnalyzer::inclineSpanExcess(h, along, R.slope_deg, g_.resolution_m) > limit) R.traversable = false, R.blurred_step = true;
 	}
 }
 

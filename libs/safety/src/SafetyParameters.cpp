@@ -8,7 +8,7 @@ namespace lsm::safety
 void SafetyAnalyzer::Parameters::loadFromConfigFile(const mrpt::config::CConfigFileBase& cfg, const std::string& section)
 {
 	requireKnownKeys(cfg, section,
-					 {"robot_height_m", "clearance_margin_m", "max_step_m", "segment_step_m", "plane_step_tolerance_m", "max_slope_deg", "slope_tolerance_deg", "level_slope_deg", "min_incline_length_m", "incline_excess_m", "obstacle_min_height_m", "drop_min_m",
+					 {"robot_height_m", "clearance_margin_m", "max_step_m", "segment_step_m", "plane_step_tolerance_m", "max_slope_deg", "slope_tolerance_deg", "level_slope_deg", "min_incline_length_m", "incline_excess_m", "level_excess_m", "obstacle_min_height_m", "drop_min_m",
 					  "drop_search_m", "ref_radius_m", "gap_bridge_m", "min_region_cells", "min_propagate_cells", "min_below_cells", "min_above_cells", "slope_window_cells", "start_radius_m", "prior_seed_fraction"});
 	LSM_LOAD_PARAM(robot_height_m);
 	LSM_LOAD_PARAM(clearance_margin_m);
@@ -20,6 +20,7 @@ void SafetyAnalyzer::Parameters::loadFromConfigFile(const mrpt::config::CConfigF
 	LSM_LOAD_PARAM(level_slope_deg);
 	LSM_LOAD_PARAM(min_incline_length_m);
 	LSM_LOAD_PARAM(incline_excess_m);
+	LSM_LOAD_PARAM(level_excess_m);
 	LSM_LOAD_PARAM(obstacle_min_height_m);
 	LSM_LOAD_PARAM(drop_min_m);
 	LSM_LOAD_PARAM(drop_search_m);
@@ -42,6 +43,7 @@ void SafetyAnalyzer::Parameters::loadFromConfigFile(const mrpt::config::CConfigF
 	requireInRange(section, "level_slope_deg", level_slope_deg, 0, max_slope_deg);
 	requireInRange(section, "min_incline_length_m", min_incline_length_m, 0, 100);
 	requireInRange(section, "incline_excess_m", incline_excess_m, 0, 1);
+	requireInRange(section, "level_excess_m", level_excess_m, 0, 1);
 	requirePositive(section, "obstacle_min_height_m", obstacle_min_height_m);
 	requirePositive(section, "drop_min_m", drop_min_m);
 	requireInRange(section, "drop_search_m", drop_search_m, 0, 5);
@@ -68,6 +70,7 @@ void SafetyAnalyzer::Parameters::saveToConfigFile(mrpt::config::CConfigFileBase&
 	MRPT_SAVE_CONFIG_VAR_COMMENT(level_slope_deg, "level ground below this slope [deg]");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(min_incline_length_m, "shorter inclines that rise more than max_step_m are blurred steps (0 = off) [m]");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(incline_excess_m, "inclines spanning more height than their plane by this are blurred steps (0 = off) [m]");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(level_excess_m, "the same for level regions (0 = off) [m]");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(obstacle_min_height_m, "ABOVE_GROUND this far above the reachable surface [m]");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(drop_min_m, "BELOW_GROUND / drop-off depth [m]");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(drop_search_m, "search across unobserved cells for a lower surface [m]");

@@ -43,8 +43,10 @@ struct Region
 	bool traversable = false;
 	bool reachable = false;
 	/** An incline whose connected run of incline cells is shorter than min_incline_length_m along
-	 * its gradient and rises more than max_step_m: a step that stereo blurred into a slope; not
-	 * traversable, and labelled by its cells' heights (not as a steep obstacle). */
+	 * its gradient and rises more than max_step_m, or a region failing the span tests
+	 * (incline_excess_m, level_excess_m): a step that stereo blurred into a slope; not traversable
+	 * (but it may be the robot's start region), and labelled by its cells' heights (not as a steep
+	 * obstacle). */
 	bool blurred_step = false;
 };
 
@@ -79,6 +81,7 @@ class SafetyAnalyzer
 		 * percentile) exceeds its plane's rise over their extent along the gradient by more than
 		 * this is a blurred step, not a ramp (0 = off) [m]. */
 		double incline_excess_m = 0.0;
+		double level_excess_m = 0.0;  //!< the same test for level regions (fitted slope below level_slope_deg) (0 = off) [m]
 		double obstacle_min_height_m = 0.10;
 		double drop_min_m = 0.10;
 		double drop_search_m = 0.6;	 //!< look this far across unobserved cells for a lower surface [m]
