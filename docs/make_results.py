@@ -116,16 +116,24 @@ print("""## Reading the numbers (CS, December 2026)
 - **Recall** of hazards is high where the hazard is seen (ramp, fence, office); it drops where a small
   drop-off's lower side is barely visible (auditorium's 12-13 cm steps: the lower floor is partly taken
   for level ground) and on sidewalk, where stereo noise on the 15 cm curb leaves part of the lip unmarked.
+  Seen from afar, a lip comes out as a band of cells mixing both levels; fitted by one shallow plane it
+  passed for an incline or level floor and carried reachability down. Regions whose cells span more
+  height than their plane rises (by 4 cm for inclines, 6 cm for level regions, `[safety]
+  incline_excess_m` / `level_excess_m`, December 21) no longer do: auditorium's FN 37.2 -> 28.8 %,
+  fence 6.5 -> 4.6, plants 11.5 -> 9.7; the average 14.2 -> 12.5.
 - **Precision** is the main shortfall. PR counts cells, so it falls with the share of unsafe cells in
   the truth (the `Unsafe in truth` row): on sidewalk about 2 % of the scored cells are unsafe, so
   even a few per cent of safe cells marked unsafe (or left UNKNOWN) bring PR under 10 %, and the
   per-sequence average PR is pulled down by sidewalk and office whatever the other scenes do. Causes,
   in order of cells lost: (1) cells the cameras saw but the map never labelled (UNKNOWN counts as
   marked unsafe in the primary rule; compare the coverage row), mostly surfaces 6-10 m away or seen
-  only through gaps (grass behind fence's pickets); (2) on sidewalk the street in front of the final
-  pose is reachable through the curb cut in the truth, but lsm first sees it well after turning to
-  face the curb, when the cut has long left the local window, so the street there comes out
-  BELOW_GROUND; (3) phantom obstacles from stereo mismatches near depth edges (table legs, pickets,
+  only through gaps (grass behind fence's pickets); (2) on sidewalk the street is reachable through
+  the curb cut in the truth, but CS joins the cut to both levels in a minority of the frames that see
+  it (it is seen from 3-6 m only, never close), and the street in front of the final pose is seen only
+  after the turn, when the cut has left the local window, so the street comes out BELOW_GROUND. The
+  run-long memory of reachability verdicts (`prior_seed_fraction`, December 21) keeps surfaces
+  reached over a ramp reachable after the ramp leaves the window (ramp: TN 68.6 -> 71.6 %) but cannot
+  mend a street that was reached in too few frames; (3) phantom obstacles from stereo mismatches near depth edges (table legs, pickets,
   the ramp's railing) that survive the 3-hit occupancy threshold.
 - **Ramps** are GROUND with the right slope since the column heights come from the densest
   range-weighted points (ramp 0.3 deg, sidewalk's curb cut 0.4 deg off; the top voxel's mean gave
@@ -149,7 +157,11 @@ print("""## Reading the numbers (CS, December 2026)
   loses stairs'.
 - **Motion cue** (dense band alignment and parallax-scaled gates, December 15): it detects every
   frontal drop (6 of 6) and no lateral one, as in the paper, localized within 0.05 m except on
-  sidewalk, with at most one false drop-off per sequence (the `cs+md` table). It first flags a drop
+  sidewalk, with at most one false drop-off per sequence (the `cs+md` table). Sidewalk's frontal
+  drop counts as detected through the curb cut's side, where that drop's polyline begins, hence its
+  0.27 m: the stretch of curb the robot turns to face at the end is never in the image while the robot
+  moves towards it (the image's lower edge meets the ground 1.27 m ahead of the camera, the lip is
+  1.1 m from it after the turn), and a pure rotation gives the cue no parallax. It first flags a drop
   4-11 m away (the `md` table), so its latency from the lip's first sight at the truth's 10 m range is
   tens of frames, far from the issue's 10. A longer frame gap and a lower band-NCC bound did not
   extend the range. On plants (first flag at 3.9 m, target 4 m) the robot turns to face the lip only
