@@ -389,7 +389,7 @@ TEST(ReachMemory, GrowsWithTheWindowAndClampsItsCounts)
 }
 TEST(SafetyAnalyzer, ParametersFromTheIniSection)
 {
-	mrpt::config::CConfigFileMemory cfg("[safety]\nprior_seed_fraction = 0.5\nmax_step_m = 0.04\nstart_radius_m = 2.5\nincline_excess_m = 0.04\nlevel_excess_m = 0.06\n");
+	mrpt::config::CConfigFileMemory cfg("[safety]\nprior_seed_fraction = 0.5\nmax_step_m = 0.04\nstart_radius_m = 2.5\nincline_excess_m = 0.04\nlevel_excess_m = 0.06\nmax_ground_speck_cells = 5\n");
 	SafetyAnalyzer::Parameters p;
 	p.loadFromConfigFile(cfg, "safety");
 	EXPECT_DOUBLE_EQ(p.prior_seed_fraction, 0.5);
@@ -397,6 +397,7 @@ TEST(SafetyAnalyzer, ParametersFromTheIniSection)
 	EXPECT_DOUBLE_EQ(p.start_radius_m, 2.5);
 	EXPECT_DOUBLE_EQ(p.incline_excess_m, 0.04);
 	EXPECT_DOUBLE_EQ(p.level_excess_m, 0.06);
+	EXPECT_EQ(p.max_ground_speck_cells, 5);
 	const auto errorOf = [](const std::string& text) {
 		return lsm::test::configErrorOf([&] {
 			mrpt::config::CConfigFileMemory c(text);
@@ -472,5 +473,27 @@ TEST(SafetyAnalyzer, InclineExcessTestKeepsRampsGround)
 	}), 0.0, 0.0, 0.0);
 	EXPECT_EQ(b.map.labelAtPoint(3.5, 0.5), Label::Ground);
 	EXPECT_EQ(b.map.labelAtPoint(4.5, -1.0), Label::Ground);
+}
+TEST(SafetyAnalyzer, GroundSpeckOverALowerLandingTakesTheHazardAroundIt)
+{
+	// Floor at 0 up to x = 3, a landing 1 m down beyond; over the landing a stray surface at floor
+	// level, 2 x 2 cells at (4.0, 0.0) and 3 x 3 cells at (4.5, 1.0) (a mismatched voxel the
+	// column's surface choice takes: the landing below it has too little headroom).
+	const Scene s = [](double x, double y) {
+		if (x <= 3.0) return floorAt(0.0);
+		const bool speck2 = x > 3.95 && x < 4.05 && y > -0.05 && y < 0.05, speck3 = x > 4.425 && x < 4.575 && y > 0.925 && y < 1.075;
+		if (speck2 || speck3) return std::vector<std::pair<float, float>>{{-1.05f, -1.0f}, {-0.02f, 0.0f}};
+		return floorAt(-1.0);
+	};
+	const auto off = analyze(s);
+	EXPECT_EQ(off.at(4.0, 0.0), Label::Ground);	 // the paper's analysis: level ground, cut off
+	EXPECT_EQ(off.at(3.5, 0.0), Label::BelowGround);
+	SafetyAnalyzer an;
+	an.params.max_ground_speck_cells = 5;
+	const auto on = an.analyze(makeColumns(s), 0.0, 0.0, 0.0);
+	EXPECT_EQ(on.map.labelAtPoint(4.0, 0.0), Label::BelowGround);	// 4 cells in a sea of BELOW_GROUND
+	EXPECT_EQ(on.map.labelAtPoint(4.5, 1.0), Label::Ground);	// 9 cells: larger than the limit
+	EXPECT_EQ(on.map.labelAtPoint(1.0, 0.0), Label::Ground);
+	EXPECT_EQ(on.map.labelAtPoint(2.975, 0.0), Label::DropOffEdge);
 }
 }  // namespace

@@ -28,6 +28,7 @@ class Analysis
 	void referenceHeights(double z_ground);
 	void label();
 	void dropEdges();
+	void absorbGroundSpecks();
 	void removeSmallPatches(Label l, int min_cells);
 	int relabelComponents(const std::vector<int>& key, bool bound_level = false);
 

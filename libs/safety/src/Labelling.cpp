@@ -40,6 +40,7 @@ SafetyAnalysis Analysis::run(double rx, double ry, double z_ground, const ReachM
 	label();
 	removeSmallPatches(Label::BelowGround, p_.min_below_cells);
 	removeSmallPatches(Label::AboveGround, p_.min_above_cells);
+	if (p_.max_ground_speck_cells > 0) absorbGroundSpecks();
 	dropEdges();
 	out_.reachable.assign(g_.cellCount(), SafetyAnalysis::kUnobserved);
 	for (size_t c = 0; c < g_.cellCount(); ++c)
@@ -266,6 +267,52 @@ void Analysis::removeSmallPatches(Label l, int min_cells)
 		}
 		if (static_cast<int>(comp.size()) >= min_cells) continue;
 		for (size_t c : comp) m.labels[c] = code(Label::Unknown);
+	}
+}
+
+void Analysis::absorbGroundSpecks()
+{
+	// A GROUND patch of at most max_ground_speck_cells (8-connected) whose labelled surroundings are
+	// mostly one hazard takes that hazard: a stray voxel at floor level over a lower landing (or in
+	// a wall) is chosen as the column's surface and would otherwise be level ground there.
+	auto& m = out_.map;
+	std::vector<char> seen(g_.cellCount(), 0);
+	std::vector<size_t> comp;
+	for (size_t s = 0; s < g_.cellCount(); ++s)
+	{
+		if (seen[s] || m.labels[s] != code(Label::Ground)) continue;
+		comp.assign(1, s);
+		seen[s] = 1;
+		bool small = true;
+		for (size_t k = 0; k < comp.size(); ++k)
+		{
+			const int x = static_cast<int>(comp[k] % g_.width), y = static_cast<int>(comp[k] / g_.width);
+			for (int dy = -1; dy <= 1; ++dy)
+				for (int dx = -1; dx <= 1; ++dx)
+				{
+					if (!g_.contains(x + dx, y + dy)) continue;
+					const size_t nc = g_.linear(x + dx, y + dy);
+					if (!seen[nc] && m.labels[nc] == code(Label::Ground)) seen[nc] = 1, comp.push_back(nc);
+				}
+			if (static_cast<int>(comp.size()) > p_.max_ground_speck_cells) small = false;
+		}
+		if (!small) continue;
+		int votes[5] = {0, 0, 0, 0, 0};
+		for (size_t c : comp)
+		{
+			const int x = static_cast<int>(c % g_.width), y = static_cast<int>(c / g_.width);
+			for (int dy = -1; dy <= 1; ++dy)
+				for (int dx = -1; dx <= 1; ++dx)
+					if (g_.contains(x + dx, y + dy))
+					{
+						const uint8_t l = m.labels[g_.linear(x + dx, y + dy)];
+						if (l != code(Label::Ground) && l < 5) ++votes[l];
+					}
+		}
+		const int labelled = votes[code(Label::AboveGround)] + votes[code(Label::BelowGround)] + votes[code(Label::DropOffEdge)];
+		for (Label h : {Label::BelowGround, Label::AboveGround})
+			if (2 * votes[code(h)] > labelled + votes[code(Label::Unknown)])
+				for (size_t c : comp) m.labels[c] = code(h);
 	}
 }
 

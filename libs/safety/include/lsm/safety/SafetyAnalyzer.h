@@ -90,6 +90,7 @@ class SafetyAnalyzer
 		int min_region_cells = 6;  //!< smaller regions do not become ground on their own
 		int min_propagate_cells = 25;  //!< smaller regions are reached but do not pass reachability on
 		int min_below_cells = 12;  //!< smaller BELOW_GROUND patches are noise (stereo outliers beyond the floor) -> UNKNOWN
+		int max_ground_speck_cells = 0;	 //!< GROUND patches of at most this many cells whose surroundings are mostly one hazard take it (0 = off)
 		int min_above_cells = 3;  //!< smaller ABOVE_GROUND patches are noise -> UNKNOWN
 		int slope_window_cells = 4;	 //!< half-size of the local slope window [cells] (9 x 9 cells: stereo height noise)
 		double start_radius_m = 3.0;  //!< reachability starts from the region with the most cells within this radius at the robot's height
