@@ -120,7 +120,9 @@ print("""## Reading the numbers (CS, December 2026)
   passed for an incline or level floor and carried reachability down. Regions whose cells span more
   height than their plane rises (by 4 cm for inclines, 6 cm for level regions, `[safety]
   incline_excess_m` / `level_excess_m`, December 21) no longer do: auditorium's FN 37.2 -> 28.8 %,
-  fence 6.5 -> 4.6, plants 11.5 -> 9.7; the average 14.2 -> 12.5.
+  fence 6.5 -> 4.6, plants 11.5 -> 9.7; the average 14.2 -> 12.5. GROUND specks of up to 5 cells
+  amid one hazard now take it (`max_ground_speck_cells`: stray voxels at floor level over stairs'
+  landing, 1 m down): stairs 13.1 -> 10.6 %, the average 12.5 -> 11.6.
 - **Precision** is the main shortfall. PR counts cells, so it falls with the share of unsafe cells in
   the truth (the `Unsafe in truth` row): on sidewalk about 2 % of the scored cells are unsafe, so
   even a few per cent of safe cells marked unsafe (or left UNKNOWN) bring PR under 10 %, and the
