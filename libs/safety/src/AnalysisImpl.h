@@ -30,6 +30,8 @@ class Analysis
 	void dropEdges();
 	void absorbGroundSpecks();
 	void removeSmallPatches(Label l, int min_cells);
+	template <typename F>
+	void forEachPatch(Label l, F&& f);
 	int relabelComponents(const std::vector<int>& key, bool bound_level = false);
 
 	const ColumnSurfaces& cols_;

@@ -64,10 +64,10 @@ std::vector<int> Analysis::memorySeeds(const ReachMemory& memory) const
 			const size_t c = g_.linear(x, y);
 			const int r = region_[c];
 			if (r < 0 || regions_[r].reachable) continue;
-			const int n = memory.countAt(g_.centreX(x), g_.centreY(y));
-			if (n == 0) continue;
+			const auto v = memory.at(g_.centreX(x), g_.centreY(y));
+			if (v.count == 0) continue;
 			++known[r];
-			if (n > 0 && std::abs(memory.heightAt(g_.centreX(x), g_.centreY(y)) - h_[c]) <= p_.max_step_m) ++reached[r];
+			if (v.count > 0 && std::abs(v.height_m - h_[c]) <= p_.max_step_m) ++reached[r];
 		}
 	for (size_t r = 0; r < regions_.size(); ++r)
 		if (regions_[r].traversable && regions_[r].cells >= p_.min_propagate_cells && reached[r] >= p_.min_propagate_cells && reached[r] >= p_.prior_seed_fraction * known[r])
@@ -245,14 +245,17 @@ void Analysis::label()
 	}
 }
 
-void Analysis::removeSmallPatches(Label l, int min_cells)
+template <typename F>
+void Analysis::forEachPatch(Label l, F&& f)
 {
+	// 8-connected components of label l, each passed to f once (f may relabel its cells)
 	auto& m = out_.map;
 	std::vector<char> seen(g_.cellCount(), 0);
+	std::vector<size_t> comp;
 	for (size_t s = 0; s < g_.cellCount(); ++s)
 	{
 		if (seen[s] || m.labels[s] != code(l)) continue;
-		std::vector<size_t> comp{s};
+		comp.assign(1, s);
 		seen[s] = 1;
 		for (size_t k = 0; k < comp.size(); ++k)
 		{
@@ -265,9 +268,16 @@ void Analysis::removeSmallPatches(Label l, int min_cells)
 					if (!seen[nc] && m.labels[nc] == code(l)) seen[nc] = 1, comp.push_back(nc);
 				}
 		}
-		if (static_cast<int>(comp.size()) >= min_cells) continue;
-		for (size_t c : comp) m.labels[c] = code(Label::Unknown);
+		f(comp);
 	}
+}
+
+void Analysis::removeSmallPatches(Label l, int min_cells)
+{
+	forEachPatch(l, [&](const std::vector<size_t>& comp) {
+		if (static_cast<int>(comp.size()) >= min_cells) return;
+		for (size_t c : comp) out_.map.labels[c] = code(Label::Unknown);
+	});
 }
 
 void Analysis::absorbGroundSpecks()
@@ -276,27 +286,8 @@ void Analysis::absorbGroundSpecks()
 	// mostly one hazard takes that hazard: a stray voxel at floor level over a lower landing (or in
 	// a wall) is chosen as the column's surface and would otherwise be level ground there.
 	auto& m = out_.map;
-	std::vector<char> seen(g_.cellCount(), 0);
-	std::vector<size_t> comp;
-	for (size_t s = 0; s < g_.cellCount(); ++s)
-	{
-		if (seen[s] || m.labels[s] != code(Label::Ground)) continue;
-		comp.assign(1, s);
-		seen[s] = 1;
-		bool small = true;
-		for (size_t k = 0; k < comp.size(); ++k)
-		{
-			const int x = static_cast<int>(comp[k] % g_.width), y = static_cast<int>(comp[k] / g_.width);
-			for (int dy = -1; dy <= 1; ++dy)
-				for (int dx = -1; dx <= 1; ++dx)
-				{
-					if (!g_.contains(x + dx, y + dy)) continue;
-					const size_t nc = g_.linear(x + dx, y + dy);
-					if (!seen[nc] && m.labels[nc] == code(Label::Ground)) seen[nc] = 1, comp.push_back(nc);
-				}
-			if (static_cast<int>(comp.size()) > p_.max_ground_speck_cells) small = false;
-		}
-		if (!small) continue;
+	forEachPatch(Label::Ground, [&](const std::vector<size_t>& comp) {
+		if (static_cast<int>(comp.size()) > p_.max_ground_speck_cells) return;
 		int votes[5] = {0, 0, 0, 0, 0};
 		for (size_t c : comp)
 		{
@@ -313,7 +304,7 @@ void Analysis::absorbGroundSpecks()
 		for (Label h : {Label::BelowGround, Label::AboveGround})
 			if (2 * votes[code(h)] > labelled + votes[code(Label::Unknown)])
 				for (size_t c : comp) m.labels[c] = code(h);
-	}
+	});
 }
 
 void Analysis::dropEdges()

@@ -51,15 +51,11 @@ void ReachMemory::record(const SafetyAnalysis& a)
 		}
 }
 
-int ReachMemory::countAt(double x, double y) const
+ReachMemory::Cell ReachMemory::at(double x, double y) const
 {
-	const auto c = g_.cellOf(x, y);
-	return c && !count_.empty() ? count_[g_.linear(c->ix, c->iy)] : 0;
-}
-
-float ReachMemory::heightAt(double x, double y) const
-{
-	const auto c = g_.cellOf(x, y);
-	return c && !height_.empty() ? height_[g_.linear(c->ix, c->iy)] : kNaN;
+	const auto c = count_.empty() ? std::nullopt : g_.cellOf(x, y);
+	if (!c) return {0, kNaN};
+	const size_t i = g_.linear(c->ix, c->iy);
+	return {count_[i], height_[i]};
 }
 }  // namespace lsm::safety

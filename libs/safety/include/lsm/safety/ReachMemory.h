@@ -26,9 +26,16 @@ class ReachMemory
 	/** Records one analysis' verdicts (SafetyAnalysis::reachable) over its window. */
 	void record(const SafetyAnalysis& a);
 	/** Verdict count at a point (0 outside or never observed). */
-	int countAt(double x, double y) const;
+	int countAt(double x, double y) const { return at(x, y).count; }
 	/** Surface height of the last direct reach at a point, NaN if none. */
-	float heightAt(double x, double y) const;
+	float heightAt(double x, double y) const { return at(x, y).height_m; }
+	struct Cell
+	{
+		int count = 0;
+		float height_m = 0;
+	};
+	/** Both at once (one lookup). */
+	Cell at(double x, double y) const;
 	const GridGeometry& geom() const { return g_; }
 	bool empty() const { return count_.empty(); }
 
