@@ -14,6 +14,9 @@
 #include "BuildTestScene.h"
 #include "lsm/core/Trajectory.h"
 #include "lsm/maps/CSafetyGridMap.h"
+#include "lsm/pipeline/PrefetchingSource.h"
+#include "lsm/pipeline/RawlogSource.h"
+#include <mrpt/obs/CObservationStereoImages.h>
 
 namespace lsm::pipeline::test
 {
@@ -289,6 +292,49 @@ TEST_F(LsmBuildApp, FramesOptionProcessesExactlyThoseFrames)
 	// Those frames see the floor ahead of the route's end already.
 	const auto floor = countRegion(readSafetyMap(path("out")), kRouteEndX + 0.1, -0.6, kBoxX0 - 0.1, kBoxY0 - 0.1);
 	EXPECT_GT(floor.n[code(Label::Ground)], 0) << floor.text();
+}
+
+TEST_F(LsmBuildApp, PrefetchDecodesOnlyTheFramesItIsAskedTo)
+{
+	// A copy of the rawlog and its images: once the source is drained, the images are deleted, so
+	// an image loads afterwards only if the read-ahead thread had decoded it (--frames 2:5 must
+	// not decode the whole rawlog).
+	const fs::path copy = path("copy");
+	fs::create_directories(copy);
+	const std::string raw = (copy / "pipe.rawlog").string();
+	fs::copy_file(rawlog(), raw);
+	const fs::path images = RawlogSource(rawlog()).imagesDir();
+	ASSERT_TRUE(fs::is_directory(images)) << images;
+	const fs::path images_copy = copy / images.filename();
+	fs::copy(images, images_copy);
+	std::vector<mrpt::obs::CObservationStereoImages::Ptr> stereo;
+	{
+		RawlogSource src(raw);
+		ASSERT_EQ(fs::path(src.imagesDir()), images_copy);
+		int seen = 0;
+		PrefetchingSource ahead(src, 4, [&seen](const mrpt::obs::CObservationStereoImages&) { const int i = seen++; return i >= 2 && i < 5; });
+		while (auto o = ahead.next())
+			if (auto st = std::dynamic_pointer_cast<mrpt::obs::CObservationStereoImages>(o)) stereo.push_back(st);
+		EXPECT_EQ(seen, static_cast<int>(stereo.size()));
+	}
+	ASSERT_GE(stereo.size(), 8u);
+	fs::remove_all(images_copy);
+	for (size_t i = 0; i < stereo.size(); ++i)
+	{
+		ASSERT_TRUE(stereo[i]->imageLeft.isExternallyStored()) << i;
+		bool loads = true;
+		try
+		{
+			stereo[i]->imageLeft.forceLoad();
+			stereo[i]->imageRight.forceLoad();
+			loads = stereo[i]->imageLeft.getWidth() == kImageWidth;
+		}
+		catch (const std::exception&)
+		{
+			loads = false;
+		}
+		EXPECT_EQ(loads, i >= 2 && i < 5) << "stereo frame " << i;
+	}
 }
 
 TEST_F(LsmBuildApp, StereoJobsAndLookAheadChangeOnlyTheSchedule)

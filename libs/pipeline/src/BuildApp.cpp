@@ -97,7 +97,12 @@ int runBuildApp(const BuildOptions& opt, std::ostream& out, std::ostream& err)
 		err << "lsm-build: WARNING: images folder '" << src.imagesDir() << "' not found: externally stored images cannot be loaded\n";
 	std::string frame_error;
 	{
-		PrefetchingSource ahead(src);  // decodes images of the next frames while this one is processed
+		// Decodes the images of the next frames while this one is processed; only of the frames the
+		// builder will process (the predicate sees the stereo observations in file order).
+		const auto& bp = mb.parameters();
+		PrefetchingSource ahead(src, 4, [&bp, used = 0](const mrpt::obs::CObservationStereoImages& st) mutable {
+			return bp.usesStereoLabel(st.sensorLabel) && bp.processesFrame(used++);
+		});
 		try
 		{
 			while (auto o = ahead.next()) mb.process(o);

@@ -155,9 +155,9 @@ void MapBuilder::process(const mrpt::obs::CObservation::Ptr& obs)
 	pose_->process(obs);
 	if (auto st = std::dynamic_pointer_cast<mrpt::obs::CObservationStereoImages>(obs))
 	{
-		if (!p_.stereo_label.empty() && st->sensorLabel != p_.stereo_label) return;
+		if (!p_.usesStereoLabel(st->sensorLabel)) return;
 		const int frame = stereo_seen_++;
-		if (frame < p_.first_frame || (p_.last_frame >= 0 && frame >= p_.last_frame)) return;
+		if (!p_.processesFrame(frame)) return;
 		const size_t w = static_cast<size_t>(frame) % last_jobs_.size();
 		const auto prev = last_jobs_[w];
 		last_jobs_[w] = std::async(std::launch::async, [this, st, prev, w] {

@@ -4,8 +4,8 @@
 
 namespace lsm::pipeline
 {
-PrefetchingSource::PrefetchingSource(RawlogSource& src, int max_stereo_ahead)
-	: src_(src), max_ahead_(std::max(1, max_stereo_ahead)), worker_([this] { produce(); })
+PrefetchingSource::PrefetchingSource(RawlogSource& src, int max_stereo_ahead, DecodePredicate decode)
+	: src_(src), max_ahead_(std::max(1, max_stereo_ahead)), decode_(std::move(decode)), worker_([this] { produce(); })
 {
 }
 
@@ -25,7 +25,7 @@ void PrefetchingSource::produce()
 	{
 		auto o = src_.next();
 		const auto st = std::dynamic_pointer_cast<mrpt::obs::CObservationStereoImages>(o);
-		if (st)
+		if (st && (!decode_ || decode_(*st)))
 		{
 			try
 			{

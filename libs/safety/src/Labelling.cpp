@@ -180,23 +180,20 @@ void Analysis::referenceHeights(double z_ground)
 	};
 	slidingMax(reach_h, tmp, true);
 	slidingMax(tmp, reach_h, false);
-	std::deque<std::pair<int, int>> q;
-	for (int y = 0; y < g_.height; ++y)
-		for (int x = 0; x < g_.width; ++x)
-		{
-			const size_t c = g_.linear(x, y);
-			if (reach_h[c] > ninf) ref_[c] = reach_h[c], q.emplace_back(x, y);
-		}
-	while (!q.empty())
+	std::vector<size_t> q;  // breadth-first, FIFO
+	q.reserve(g_.cellCount());
+	for (size_t c = 0; c < g_.cellCount(); ++c)
+		if (reach_h[c] > ninf) ref_[c] = reach_h[c], q.push_back(c);
+	for (size_t head = 0; head < q.size(); ++head)
 	{
-		const auto [x, y] = q.front();
-		q.pop_front();
+		const size_t c = q[head];
+		const int x = static_cast<int>(c % g_.width), y = static_cast<int>(c / g_.width);
 		for (int d = 0; d < 4; ++d)
 		{
 			const int nx = x + kDx[d], ny = y + kDy[d];
 			if (!g_.contains(nx, ny) || !std::isnan(ref_[g_.linear(nx, ny)])) continue;
-			ref_[g_.linear(nx, ny)] = ref_[g_.linear(x, y)];
-			q.emplace_back(nx, ny);
+			ref_[g_.linear(nx, ny)] = ref_[c];
+			q.push_back(g_.linear(nx, ny));
 		}
 	}
 }

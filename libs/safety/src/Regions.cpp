@@ -11,9 +11,12 @@ namespace lsm::safety::detail
 {
 void Analysis::mergeSmallRegions()
 {
+	int ids = 0;  // region ids are 0 .. ids-1
+	for (int r : region_) ids = std::max(ids, r + 1);
+	std::vector<int> size(static_cast<size_t>(ids)), target(static_cast<size_t>(ids));
 	for (int pass = 0; pass < 2; ++pass)
 	{
-		std::unordered_map<int, int> size;
+		std::fill(size.begin(), size.end(), 0);
 		for (int r : region_)
 			if (r >= 0) ++size[r];
 		std::unordered_map<int, std::unordered_map<int, int>> votes;  // small region -> neighbour -> count
@@ -32,17 +35,18 @@ void Analysis::mergeSmallRegions()
 				}
 			}
 		if (votes.empty()) break;
-		std::unordered_map<int, int> target;
+		std::fill(target.begin(), target.end(), -1);
 		for (const auto& [r, v] : votes)
 			target[r] = std::max_element(v.begin(), v.end(), [](const auto& a, const auto& b) { return a.second < b.second; })->first;
 		for (int& r : region_)
-			if (r >= 0 && target.count(r)) r = target[r];
+			if (r >= 0 && target[r] >= 0) r = target[r];
 	}
-	// Compact ids.
-	std::unordered_map<int, int> remap;
+	// Compact ids (in order of first appearance).
+	std::vector<int> remap(static_cast<size_t>(ids), -1);
+	int next = 0;
 	for (int& r : region_)
-		if (r >= 0) r = remap.emplace(r, static_cast<int>(remap.size())).first->second;
-	regions_.assign(remap.size(), Region{});
+		if (r >= 0) r = remap[r] >= 0 ? remap[r] : (remap[r] = next++);
+	regions_.assign(static_cast<size_t>(next), Region{});
 	for (size_t i = 0; i < regions_.size(); ++i) regions_[i].id = static_cast<int>(i);
 }
 
@@ -191,6 +195,8 @@ void Analysis::buildAdjacency()
 	// unobserved cells (texture-less patches leave holes in stereo ground).
 	const int gap = static_cast<int>(std::lround(p_.gap_bridge_m / g_.resolution_m));
 	boundaries_.clear();
+	Boundary* last = nullptr;
+	std::pair<int, int> last_key{-1, -1};
 	auto plane = [&](int r, double x, double y) { return regions_[r].a * x + regions_[r].b * y + regions_[r].c; };
 	for (int y = 0; y < g_.height; ++y)
 		for (int x = 0; x < g_.width; ++x)
@@ -204,8 +210,10 @@ void Analysis::buildAdjacency()
 				if (!n || region_[*n] == region_[c]) continue;
 				const size_t nc = *n;
 				const int nx = static_cast<int>(nc % g_.width), ny = static_cast<int>(nc / g_.width);
-				const auto key = std::minmax(region_[c], region_[nc]);
-				auto& b = boundaries_[{key.first, key.second}];
+				const auto mm = std::minmax(region_[c], region_[nc]);
+				const std::pair<int, int> key(mm.first, mm.second);
+				if (!last || key != last_key) last = &boundaries_[key], last_key = key;	 // runs of one pair are common
+				auto& b = *last;
 				b.cell_steps.push_back(std::abs(h_[nc] - h_[c]));
 				const double mx = 0.5 * (g_.centreX(x) + g_.centreX(nx)), my = 0.5 * (g_.centreY(y) + g_.centreY(ny));
 				b.plane_steps.push_back(static_cast<float>(std::abs(plane(region_[c], mx, my) - plane(region_[nc], mx, my))));

@@ -2,7 +2,6 @@
 #include <Eigen/Dense>
 #include <cmath>
 #include <algorithm>
-#include <deque>
 #include <limits>
 
 #include "AnalysisImpl.h"
@@ -31,22 +30,27 @@ void Analysis::chooseSurfaces()
 	// 3x3 median over the observed neighbours within segment_step_m of the cell: removes stereo
 	// height noise, keeps steps (cells across a step are not in each other's median).
 	h_ = raw;
-	std::vector<float> win;
+	const double step = p_.segment_step_m;
 	for (int y = 0; y < g_.height; ++y)
 		for (int x = 0; x < g_.width; ++x)
 		{
 			const size_t c = g_.linear(x, y);
-			if (std::isnan(raw[c])) continue;
-			win.clear();
+			const float h = raw[c];
+			if (std::isnan(h)) continue;
+			// at most 9 values: insertion sort on the stack, the middle element is the median
+			float win[9];
+			int n = 0;
 			for (int dy = -1; dy <= 1; ++dy)
 				for (int dx = -1; dx <= 1; ++dx)
 				{
 					if (!g_.contains(x + dx, y + dy)) continue;
 					const float v = raw[g_.linear(x + dx, y + dy)];
-					if (!std::isnan(v) && std::abs(v - raw[c]) <= p_.segment_step_m) win.push_back(v);
+					if (std::isnan(v) || !(std::abs(v - h) <= step)) continue;
+					int i = n++;
+					for (; i > 0 && win[i - 1] > v; --i) win[i] = win[i - 1];
+					win[i] = v;
 				}
-			std::nth_element(win.begin(), win.begin() + win.size() / 2, win.end());
-			h_[c] = win[win.size() / 2];
+			h_[c] = win[n / 2];
 		}
 }
 
@@ -57,22 +61,22 @@ int Analysis::relabelComponents(const std::vector<int>& key, bool bound_level)
 	// running mean height, so a chain of small steps (stereo's blurred lip of a drop) cannot join a
 	// lower level to the upper one; a gently tilted floor splits into bands that reachability rejoins.
 	std::vector<int> comp(g_.cellCount(), -1);
+	std::vector<size_t> queue;
 	int n = 0;
 	for (int sy = 0; sy < g_.height; ++sy)
 		for (int sx = 0; sx < g_.width; ++sx)
 		{
 			const size_t s = g_.linear(sx, sy);
 			if (std::isnan(h_[s]) || comp[s] >= 0) continue;
-			std::deque<std::pair<int, int>> q{{sx, sy}};
+			queue.assign(1, s);	 // FIFO: the running mean below depends on the visiting order
 			comp[s] = n;
 			const bool bounded = bound_level && key[s] % 4 == 0;
 			double sum_h = h_[s];
 			int cnt = 1;
-			while (!q.empty())
+			for (size_t head = 0; head < queue.size(); ++head)
 			{
-				const auto [x, y] = q.front();
-				q.pop_front();
-				const size_t c = g_.linear(x, y);
+				const size_t c = queue[head];
+				const int x = static_cast<int>(c % g_.width), y = static_cast<int>(c / g_.width);
 				for (int d = 0; d < 4; ++d)
 				{
 					const int nx = x + kDx[d], ny = y + kDy[d];
@@ -82,7 +86,7 @@ int Analysis::relabelComponents(const std::vector<int>& key, bool bound_level)
 					if (bounded && std::abs(h_[nc] - sum_h / cnt) > p_.segment_step_m) continue;
 					sum_h += h_[nc], ++cnt;
 					comp[nc] = n;
-					q.emplace_back(nx, ny);
+					queue.push_back(nc);
 				}
 			}
 			++n;
@@ -111,10 +115,26 @@ void Analysis::localSlopes(std::vector<float>& slope) const
 	slope.assign(g_.cellCount(), kNaN);
 	auto solve = [&](size_t c, double n, double sx, double sy, double sxx, double sxy, double syy, double sh, double sxh, double syh) {
 		// Rows (dx res, dy res, 1) as in the per-cell sum; dx, dy in cells.
-		Eigen::Matrix3d A;
-		A << res * res * sxx, res * res * sxy, res * sx, res * res * sxy, res * res * syy, res * sy, res * sx, res * sy, n;
-		const Eigen::Vector3d sol = A.ldlt().solve(Eigen::Vector3d(res * sxh, res * syh, sh));
-		slope[c] = static_cast<float>(std::atan(std::hypot(sol.x(), sol.y())) * 180 / M_PI);
+		// The symmetric normal equations [a b e; b d f; e f n] (gx, gy, h0) = (r0, r1, r2) by
+		// Cramer's rule (only the gradient is needed); Eigen's LDLT where they are near singular.
+		const double a = res * res * sxx, b = res * res * sxy, e = res * sx, d = res * res * syy, f = res * sy;
+		const double r0 = res * sxh, r1 = res * syh, r2 = sh;
+		const double m0 = d * n - f * f, m1 = b * n - f * e, m2 = b * f - d * e;
+		const double det = a * m0 - b * m1 + e * m2;
+		double gx, gy;
+		if (std::abs(det) > 1e-9 * std::abs(a * d * n))
+		{
+			gx = (r0 * m0 - b * (r1 * n - f * r2) + e * (r1 * f - d * r2)) / det;
+			gy = (a * (r1 * n - f * r2) - r0 * m1 + e * (b * r2 - r1 * e)) / det;
+		}
+		else
+		{
+			Eigen::Matrix3d A;
+			A << a, b, e, b, d, f, e, f, n;
+			const Eigen::Vector3d sol = A.ldlt().solve(Eigen::Vector3d(r0, r1, r2));
+			gx = sol.x(), gy = sol.y();
+		}
+		slope[c] = static_cast<float>(std::atan(std::hypot(gx, gy)) * 180 / M_PI);
 	};
 	// Summed-area tables (one row and column of zeros in front) of the moments of observed cells
 	// and of two link indicators: a horizontal (vertical) link is broken when the cell or its

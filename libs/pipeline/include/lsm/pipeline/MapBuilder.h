@@ -102,6 +102,10 @@ class MapBuilder
 		int stereo_jobs = 1;
 		double window_ahead_m = 2.5;  //!< the local window's centre lies this far ahead of the robot [m]
 
+		/** Whether stereo observations with this sensorLabel are used (stereo_label). */
+		bool usesStereoLabel(const std::string& label) const { return stereo_label.empty() || label == stereo_label; }
+		/** Whether the used stereo frame with this index is processed ([first_frame, last_frame)). */
+		bool processesFrame(int frame) const { return frame >= first_frame && (last_frame < 0 || frame < last_frame); }
 		void loadFromConfigFile(const mrpt::config::CConfigFileBase& cfg, const std::string& section) override;
 		void saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const override;
 	};

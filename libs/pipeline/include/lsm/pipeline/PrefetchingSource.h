@@ -5,7 +5,11 @@
  * next() returns the observations in file order; the read-ahead is bounded to `max_stereo_ahead`
  * stereo frames. A decoding error is not raised here: the image stays unloaded and the consumer
  * meets the error where it names the frame. One consumer thread.
+ * `decode` (optional) says which stereo observations are worth decoding: the others (frames outside
+ * lsm-build's --frames range, other cameras' labels) are passed on with their images unloaded, so a
+ * short range of a long rawlog does not decode the whole file.
  */
+#include <functional>
 #include <condition_variable>
 #include <deque>
 #include <mutex>
@@ -13,12 +17,18 @@
 
 #include "lsm/pipeline/RawlogSource.h"
 
+namespace mrpt::obs
+{
+class CObservationStereoImages;
+}
+
 namespace lsm::pipeline
 {
 class PrefetchingSource
 {
    public:
-	PrefetchingSource(RawlogSource& src, int max_stereo_ahead = 4);
+	using DecodePredicate = std::function<bool(const mrpt::obs::CObservationStereoImages&)>;
+	PrefetchingSource(RawlogSource& src, int max_stereo_ahead = 4, DecodePredicate decode = {});
 	~PrefetchingSource();
 	PrefetchingSource(const PrefetchingSource&) = delete;
 	PrefetchingSource& operator=(const PrefetchingSource&) = delete;
@@ -30,6 +40,7 @@ class PrefetchingSource
 	void produce();
 	RawlogSource& src_;
 	const int max_ahead_;
+	const DecodePredicate decode_;
 	std::mutex m_;
 	std::condition_variable cv_;
 	std::deque<mrpt::obs::CObservation::Ptr> queue_;
