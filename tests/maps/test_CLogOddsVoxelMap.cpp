@@ -113,6 +113,41 @@ TEST(CLogOddsVoxelMap, OnePointPerVoxelPerTimeStep)
 	EXPECT_EQ(m.logOdds(g.toIx(2.01), g.toIy(0.01), g.toIz(0.01)), 28);
 }
 
+TEST(CLogOddsVoxelMap, MeanPointIsTheRangeWeightedMeanOfEveryHit)
+{
+	// 40 steps of 25 points each in one voxel, at two ranges (weights (1/r)^4): the mean point is
+	// the brute-force weighted mean within the 1/256-voxel offset resolution. Rounding the mean
+	// after every point (as before) froze it once the weight had grown: later points moved it by
+	// less than half a unit, so it stayed near the first steps' points.
+	CLogOddsVoxelMap m;
+	const auto& g = m.geometry();
+	const TPoint3D near_s(0.0, 0.0, 0.0), far_s(-2.0, 0.0, 0.0);  // ranges ~2 m and ~4 m
+	std::mt19937 rng(5);
+	std::uniform_real_distribution<float> u(0.0f, 0.05f);
+	double sw = 0, swx = 0, swy = 0, swz = 0;
+	for (int step = 0; step < 40; ++step)
+	{
+		const TPoint3D s = step % 2 ? far_s : near_s;
+		std::vector<TPoint3Df> pts;
+		for (int i = 0; i < 25; ++i)
+		{
+			// the first steps' points lie in the voxel's lower half in x, the later ones in its upper half
+			const float x = 2.0f + (step < 10 ? 0.5f * u(rng) : 0.025f + 0.5f * u(rng)), y = u(rng), z = u(rng);
+			pts.push_back({x, y, z});
+			const double r2 = (x - s.x) * (x - s.x) + (y - s.y) * (y - s.y) + (z - s.z) * (z - s.z), w = 1.0 / (r2 * r2);
+			sw += w, swx += w * x, swy += w * y, swz += w * z;
+		}
+		m.insertPointCloud(pts, s);
+	}
+	const int ix = g.toIx(2.01), iy = g.toIy(0.01), iz = g.toIz(0.01);
+	const auto p = m.voxelPoint(ix, iy, iz);
+	const double unit = g.resolution_m / 256;
+	EXPECT_NEAR(p.x, swx / sw, 1.5 * unit);
+	EXPECT_NEAR(p.y, swy / sw, 1.5 * unit);
+	EXPECT_NEAR(p.z, swz / sw, 1.5 * unit);
+	EXPECT_NEAR(m.pointWeight(ix, iy, iz), sw, 1e-4 * sw);
+}
+
 TEST(CLogOddsVoxelMap, AVoxelHitInAStepIsNotDecrementedAndMissesCountOnce)
 {
 	CLogOddsVoxelMap m;

@@ -176,7 +176,8 @@ size_t CLogOddsVoxelMap::countOccupied() const
 
 size_t CLogOddsVoxelMap::memoryBytes() const
 {
-	return cells_.size() + weights_.size() * sizeof(float) + offsets_.size() + stamp_.size() * sizeof(uint16_t) + step_points_.size() + step_pass_.size() * sizeof(uint16_t);
+	return cells_.size() + weights_.size() * sizeof(float) + offsets_.size() + stamp_.size() * sizeof(uint16_t) + step_points_.size() + step_pass_.size() * sizeof(uint16_t) +
+		   step_slot_.size() * sizeof(uint32_t) + step_voxels_.capacity() * sizeof(StepVoxel);
 }
 
 bool CLogOddsVoxelMap::isEmpty() const { return countOccupied() == 0; }

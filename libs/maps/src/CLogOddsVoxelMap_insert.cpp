@@ -119,45 +119,53 @@ size_t CLogOddsVoxelMap::insertPointCloud(const std::vector<mrpt::math::TPoint3D
 	if (++step_ == 0) std::fill(stamp_.begin(), stamp_.end(), 0), step_ = 1;	// stamp wrap-around
 	const auto& g = geom_;
 	const double max_r2 = insertionOptions.max_range_m * insertionOptions.max_range_m;
-	const float k = static_cast<float>(256.0 / g.resolution_m);
+	const double k = 256.0 / g.resolution_m, inv_res = 1.0 / g.resolution_m;
 	const bool vote = insertionOptions.vote_ratio > 0;
 	if (vote && step_points_.size() != g.count()) step_points_.assign(g.count(), 0), step_pass_.assign(g.count(), 0);
+	if (step_slot_.size() != g.count()) step_slot_.assign(g.count(), std::numeric_limits<uint32_t>::max());
 	std::vector<size_t> hit_voxels;
 	std::vector<int> hit_idx;
 	std::vector<int8_t> hit_inc;
 	hit_voxels.reserve(pts.size() / 4);
+	// Pass 1: the points are gathered per voxel (one random access per point, into step_slot_; the
+	// sums are in the small step list). The voxel arrays are touched once per voxel afterwards.
+	auto& sv = step_voxels_;
+	sv.clear();
 	for (const auto& p : pts)
 	{
 		const double dx = p.x - s.x, dy = p.y - s.y, dz = p.z - s.z;
 		const double r2 = dx * dx + dy * dy + dz * dz;
 		if (!std::isfinite(p.x) || r2 > max_r2) continue;
-		const int ix = g.toIx(p.x), iy = g.toIy(p.y), iz = g.toIz(p.z);
+		const int ix = static_cast<int>(std::floor((p.x - g.x0) * inv_res)), iy = static_cast<int>(std::floor((p.y - g.y0) * inv_res)),
+				  iz = static_cast<int>(std::floor((p.z - g.z0) * inv_res));
 		if (!g.contains(ix, iy, iz)) continue;
 		const size_t v = g.linear(ix, iy, iz);
+		uint32_t slot = step_slot_[v];
 		// Decorrelation: only the first point of a voxel in this step updates its log-odds; every
 		// point still refines the voxel's mean point.
-		const bool first = stamp_[v] != step_;
-		if (first) stamp_[v] = step_;
-		if (vote)
-		{
-			if (first) step_points_[v] = 0, step_pass_[v] = 0;
-			if (step_points_[v] < 255) ++step_points_[v];
-		}
+		const bool first = slot >= sv.size() || sv[slot].v != v;
+		if (first) slot = static_cast<uint32_t>(sv.size()), step_slot_[v] = slot, sv.push_back({v, ix, iy, iz, 0, 0.0, {0.0, 0.0, 0.0}});
 		if (first || !insertionOptions.decorrelate) hit_voxels.push_back(v), hit_idx.insert(hit_idx.end(), {ix, iy, iz});
-		// Precision-weighted running mean of the hit offsets: stereo depth noise grows with range^2,
-		// so a point's weight falls with range^4 (a near view of a surface outweighs the scatter of
-		// far ones).
-		const float pw = static_cast<float>(1.0 / std::max(r2 * r2, 1.0));
-		const float total = weights_[v] += pw;
-		const float w = total / pw;		const float off[3] = {static_cast<float>((p.x - g.centreX(ix)) * k), static_cast<float>((p.y - g.centreY(iy)) * k),
-							  static_cast<float>((p.z - g.centreZ(iz)) * k)};
+		// Precision-weighted mean of the hit offsets: stereo depth noise grows with range^2, so a
+		// point's weight falls with range^4 (a near view of a surface outweighs the scatter of far ones).
+		auto& e = sv[slot];
+		const double pw = 1.0 / std::max(r2 * r2, 1.0);
+		++e.points;
+		e.weight += pw;
+		e.offset[0] += pw * (p.x - g.centreX(ix)) * k, e.offset[1] += pw * (p.y - g.centreY(iy)) * k, e.offset[2] += pw * (p.z - g.centreZ(iz)) * k;
+	}
+	for (const auto& e : sv)
+	{
+		stamp_[e.v] = step_;  // hit in this step: its own rays do not miss it
+		if (vote) step_points_[e.v] = static_cast<uint8_t>(std::min(e.points, 255)), step_pass_[e.v] = 0;
+		const double w0 = weights_[e.v], w1 = w0 + e.weight;
 		for (int a = 0; a < 3; ++a)
 		{
-			int8_t& o = offsets_[3 * v + a];
-			const float m = o + (off[a] - o) / w;
-			const int q = static_cast<int>(m + (m >= 0 ? 0.5f : -0.5f));  // lround, inlined
-			o = static_cast<int8_t>(q > 127 ? 127 : (q < -127 ? -127 : q));
+			int8_t& o = offsets_[3 * e.v + a];
+			const double m = (w0 * o + e.offset[a]) / w1;
+			o = static_cast<int8_t>(std::clamp<long>(std::lround(m), -127, 127));
 		}
+		weights_[e.v] = static_cast<float>(w1);
 	}
 	hit_inc.reserve(hit_voxels.size());
 	for (size_t h = 0; h < hit_voxels.size(); ++h)

@@ -149,6 +149,17 @@ class CLogOddsVoxelMap : public mrpt::maps::CMetricMap
 	std::vector<uint16_t> stamp_;  //!< last time step that touched the voxel (hit or miss)
 	std::vector<uint8_t> step_points_;	//!< vote: points ending in the voxel in step stamp_ (0 = missed)
 	std::vector<uint16_t> step_pass_;  //!< vote: point weight of the rays through it in that step
+	/** Scratch of one insertion: the voxels its points end in (first-appearance order), their point
+	 * weights and weighted offsets, and per voxel its slot in that list (valid when the slot's voxel
+	 * is the voxel: stale entries of earlier steps fail that test, so it is never cleared). */
+	struct StepVoxel
+	{
+		size_t v;
+		int ix, iy, iz, points;
+		double weight, offset[3];
+	};
+	std::vector<StepVoxel> step_voxels_;
+	std::vector<uint32_t> step_slot_;
 	uint16_t step_ = 0;
 	int8_t hit_inc_ = 14, miss_dec_ = 5, clamp_min_ = -32, clamp_max_ = 55, occ_threshold_ = 22;
 	static mrpt::maps::CLogOddsGridMapLUT<int8_t>& lut();
