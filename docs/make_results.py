@@ -123,6 +123,13 @@ print("""## Reading the numbers (CS, December 2026)
   fence 6.5 -> 4.6, plants 11.5 -> 9.7; the average 14.2 -> 12.5. GROUND specks of up to 5 cells
   amid one hazard now take it (`max_ground_speck_cells`: stray voxels at floor level over stairs'
   landing, 1 m down): stairs 13.1 -> 10.6 %, the average 12.5 -> 11.6.
+- **Drop-offs**: every one of at least 0.10 m has BELOW_GROUND or DROP_OFF_EDGE cells within
+  0.15 m of its lip except ramp's 0.77 m drop (at the landing's far end, 7 m beyond the route's end,
+  behind the railing) and plants' lateral 0.15 m drop. Plants' hung on one lip cell at 0.11 m; since
+  the voxels' mean points are exact (December 21, a speed change: the mean was rounded after every
+  point, which froze it) the nearest marked cell is 0.25 m away. Along that drop the map has a
+  strip of GROUND and then of ABOVE_GROUND (the blurred riser) on the lower side before the
+  BELOW_GROUND cells, so no DROP_OFF_EDGE is placed on the lip; cs+md marks it (the motion cue).
 - **Precision** is the main shortfall. PR counts cells, so it falls with the share of unsafe cells in
   the truth (the `Unsafe in truth` row): on sidewalk about 2 % of the scored cells are unsafe, so
   even a few per cent of safe cells marked unsafe (or left UNKNOWN) bring PR under 10 %, and the
@@ -174,7 +181,10 @@ print("""## Reading the numbers (CS, December 2026)
 - **Speed**: the per-stage table above comes from this results run (2-core host, `[build]
   stereo_jobs = 2`). With two stereo jobs, two frames are prepared at a time, so `disparity` and
   the `ss_*` steps (wall time per frame) overlap each other and show up longer than the frame
-  period. lsm-build decodes the rawlog's PNG images on the same two cores (about 7 ms per image);
+  period. lsm-build decodes the rawlog's PNG images on the same two cores (about 4.6 ms per
+  640x480 image as lsm-sim writes them since December 21, zlib's RLE strategy; 5.9 ms with the
+  default strategy); CS met its 20 frames/s on every scene for the first time on December 21, after
+  the voxel insertion gathered each step's points per voxel (BM_Insert 18.5-20 -> 14.4 ms);
   `bench_pipeline` (docs/BENCHMARKS.md, `scripts/benchmarks.sh`) gives the CS frame rate with the
   images already decoded (a live camera; target 20) and with the decoding sharing the cores.
   Targets: cs 20 frames/s (issue 3, a live camera: see BENCHMARKS.md), ss and ss+md 10 frames/s.
