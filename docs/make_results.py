@@ -130,6 +130,9 @@ print("""## Reading the numbers (CS, December 2026)
   point, which froze it) the nearest marked cell is 0.25 m away. Along that drop the map has a
   strip of GROUND and then of ABOVE_GROUND (the blurred riser) on the lower side before the
   BELOW_GROUND cells, so no DROP_OFF_EDGE is placed on the lip; cs+md marks it (the motion cue).
+  Drop-off edges are also found across a lip's descending blur since December 21 (README,
+  lsm-build): more lip points with an unsafe cell within 0.15 m (stairs 4 -> 10 of 10, sidewalk's
+  second drop 1 -> 10 of 32), the cell metrics unchanged to 0.1.
 - **Precision** is the main shortfall. PR counts cells, so it falls with the share of unsafe cells in
   the truth (the `Unsafe in truth` row): on sidewalk about 2 % of the scored cells are unsafe, so
   even a few per cent of safe cells marked unsafe (or left UNKNOWN) bring PR under 10 %, and the
@@ -183,8 +186,11 @@ print("""## Reading the numbers (CS, December 2026)
   the `ss_*` steps (wall time per frame) overlap each other and show up longer than the frame
   period. lsm-build decodes the rawlog's PNG images on the same two cores (about 4.6 ms per
   640x480 image as lsm-sim writes them since December 21, zlib's RLE strategy; 5.9 ms with the
-  default strategy); CS met its 20 frames/s on every scene for the first time on December 21, after
-  the voxel insertion gathered each step's points per voxel (BM_Insert 18.5-20 -> 14.4 ms);
+  default strategy). After the voxel insertion gathered each step's points per voxel (BM_Insert
+  18.5-20 -> 14.4 ms, December 21) CS's median frame went from 17.3-21.3 to 20.4-25.0 frames/s
+  on the seven scenes in one results run and 18.9-23.9 in the next (this table; same code, the
+  shared host busier): the 20 frames/s target is met with no margin, and the rate varies by about
+  1.5 frames/s between runs;
   `bench_pipeline` (docs/BENCHMARKS.md, `scripts/benchmarks.sh`) gives the CS frame rate with the
   images already decoded (a live camera; target 20) and with the decoding sharing the cores.
   Targets: cs 20 frames/s (issue 3, a live camera: see BENCHMARKS.md), ss and ss+md 10 frames/s.

@@ -474,6 +474,30 @@ TEST(SafetyAnalyzer, InclineExcessTestKeepsRampsGround)
 	EXPECT_EQ(b.map.labelAtPoint(3.5, 0.5), Label::Ground);
 	EXPECT_EQ(b.map.labelAtPoint(4.5, -1.0), Label::Ground);
 }
+TEST(SafetyAnalyzer, DropOffEdgeIsFoundAcrossTheLipsDescendingBlur)
+{
+	// Floor at 0 up to x = 3; then a 0.2 m strip 7 cm down (stereo's blur of a lip seen from afar:
+	// the lower side next to the lip measured too high; unreachable, but within the ground band,
+	// so GROUND) and the lower floor 0.30 m down beyond it. The floor's cell on the lip is the
+	// drop's edge: the scan outwards passes the strip, which only descends, and meets BELOW_GROUND.
+	auto scene = [](double far_h) {
+		return Scene([far_h](double x, double) {
+			if (x <= 3.0) return floorAt(0.0);
+			if (x <= 3.2) return floorAt(-0.07);
+			return floorAt(far_h);
+		});
+	};
+	const auto drop = analyze(scene(-0.30));
+	EXPECT_EQ(drop.at(3.025, 0.0), Label::Ground);	// the strip: ground cut off from the robot
+	EXPECT_EQ(drop.at(3.5, 0.0), Label::BelowGround);
+	EXPECT_EQ(drop.at(2.975, 0.0), Label::DropOffEdge);
+	EXPECT_EQ(drop.at(2.925, 0.0), Label::Ground);
+	// The same strip as a gutter (the floor beyond is level with the robot's): no drop, no edge.
+	const auto gutter = analyze(scene(0.0));
+	EXPECT_EQ(gutter.at(2.975, 0.0), Label::Ground);
+	EXPECT_EQ(gutter.at(3.5, 0.0), Label::Ground);
+}
+
 TEST(SafetyAnalyzer, GroundSpeckOverALowerLandingTakesTheHazardAroundIt)
 {
 	// Floor at 0 up to x = 3, a landing 1 m down beyond; over the landing a stray surface at floor

@@ -319,7 +319,16 @@ void Analysis::dropEdges()
 			if (m.labels[c] != code(Label::Ground) || region_[c] < 0 || !regions_[region_[c]].reachable) continue;
 			for (int d = 0; d < 4; ++d)
 			{
-				const auto nc = firstOutwards(g_, x, y, d, reach, [&](size_t n) { return cols_.columns[n].empty(); });
+				// Skipped on the way: unobserved cells, and the cells of a drop's lip that stereo
+				// blurred, which only descend: a riser labelled ABOVE_GROUND no higher than this cell
+				// and unreachable ground lower than it by more than a step.
+				const auto nc = firstOutwards(g_, x, y, d, reach, [&](size_t n) {
+					if (cols_.columns[n].empty()) return true;
+					const float hn = m.height_m[n];
+					if (std::isnan(hn)) return false;
+					if (m.labels[n] == code(Label::AboveGround)) return hn <= h_[c];
+					return m.labels[n] == code(Label::Ground) && !(region_[n] >= 0 && regions_[region_[n]].reachable) && hn < h_[c] - p_.max_step_m;
+				});
 				if (nc && (m.labels[*nc] == code(Label::BelowGround) || (!std::isnan(m.height_m[*nc]) && m.height_m[*nc] < h_[c] - p_.drop_min_m)))
 				{
 					edges.push_back(c);
