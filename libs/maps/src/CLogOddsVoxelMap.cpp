@@ -7,6 +7,7 @@
 #include <mrpt/obs/CObservationPointCloud.h>
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 
 #include "MapWindows.h"
@@ -119,6 +120,7 @@ void CLogOddsVoxelMap::internal_clear()
 	weights_.assign(n, 0);
 	offsets_.assign(3 * n, 0);
 	stamp_.assign(n, 0);
+	step_slot_.assign(n, std::numeric_limits<uint32_t>::max());	// insertion scratch (any value is valid)
 	step_points_.clear();  // allocated by the first insertion that votes
 	step_pass_.clear();
 	step_ = 0;
