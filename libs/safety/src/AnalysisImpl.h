@@ -33,6 +33,8 @@ class Analysis
 	template <typename F>
 	void forEachPatch(Label l, F&& f);
 	int relabelComponents(const std::vector<int>& key, bool bound_level = false);
+	/** Whether cell c belongs to a reachable region. */
+	bool reached(size_t c) const { return region_[c] >= 0 && regions_[region_[c]].reachable; }
 
 	const ColumnSurfaces& cols_;
 	const SafetyAnalyzer::Parameters& p_;

@@ -57,7 +57,7 @@ std::vector<int> Analysis::memorySeeds(const ReachMemory& memory) const
 {
 	// Per region: its cells the memory has a verdict for, and those of them reached more often
 	// than not at the region's current height.
-	std::vector<int> known(regions_.size(), 0), reached(regions_.size(), 0), seeds;
+	std::vector<int> known(regions_.size(), 0), reached_cells(regions_.size(), 0), seeds;
 	for (int y = 0; y < g_.height; ++y)
 		for (int x = 0; x < g_.width; ++x)
 		{
@@ -67,10 +67,10 @@ std::vector<int> Analysis::memorySeeds(const ReachMemory& memory) const
 			const auto v = memory.at(g_.centreX(x), g_.centreY(y));
 			if (v.count == 0) continue;
 			++known[r];
-			if (v.count > 0 && std::abs(v.height_m - h_[c]) <= p_.max_step_m) ++reached[r];
+			if (v.count > 0 && std::abs(v.height_m - h_[c]) <= p_.max_step_m) ++reached_cells[r];
 		}
 	for (size_t r = 0; r < regions_.size(); ++r)
-		if (regions_[r].traversable && regions_[r].cells >= p_.min_propagate_cells && reached[r] >= p_.min_propagate_cells && reached[r] >= p_.prior_seed_fraction * known[r])
+		if (regions_[r].traversable && regions_[r].cells >= p_.min_propagate_cells && reached_cells[r] >= p_.min_propagate_cells && reached_cells[r] >= p_.prior_seed_fraction * known[r])
 			seeds.push_back(static_cast<int>(r));
 	return seeds;
 }
@@ -160,7 +160,7 @@ void Analysis::referenceHeights(double z_ground)
 	std::vector<float> reach_h(g_.cellCount(), ninf), tmp(g_.cellCount(), ninf);
 	bool any = false;
 	for (size_t c = 0; c < g_.cellCount(); ++c)
-		if (region_[c] >= 0 && regions_[region_[c]].reachable && regions_[region_[c]].cells >= p_.min_propagate_cells) reach_h[c] = h_[c], any = true;
+		if (reached(c) && regions_[region_[c]].cells >= p_.min_propagate_cells) reach_h[c] = h_[c], any = true;
 	ref_.assign(g_.cellCount(), kNaN);
 	if (!any)
 	{
@@ -316,7 +316,7 @@ void Analysis::dropEdges()
 		for (int x = 0; x < g_.width; ++x)
 		{
 			const size_t c = g_.linear(x, y);
-			if (m.labels[c] != code(Label::Ground) || region_[c] < 0 || !regions_[region_[c]].reachable) continue;
+			if (m.labels[c] != code(Label::Ground) || !reached(c)) continue;
 			for (int d = 0; d < 4; ++d)
 			{
 				// Skipped on the way: unobserved cells, and the cells of a drop's lip that stereo
@@ -327,7 +327,7 @@ void Analysis::dropEdges()
 					const float hn = m.height_m[n];
 					if (std::isnan(hn)) return false;
 					if (m.labels[n] == code(Label::AboveGround)) return hn <= h_[c];
-					return m.labels[n] == code(Label::Ground) && !(region_[n] >= 0 && regions_[region_[n]].reachable) && hn < h_[c] - p_.max_step_m;
+					return m.labels[n] == code(Label::Ground) && !reached(n) && hn < h_[c] - p_.max_step_m;
 				});
 				if (nc && (m.labels[*nc] == code(Label::BelowGround) || (!std::isnan(m.height_m[*nc]) && m.height_m[*nc] < h_[c] - p_.drop_min_m)))
 				{
