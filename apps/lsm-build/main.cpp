@@ -4,6 +4,7 @@
 
 #include <iostream>
 
+#include "lsm/core/CommandLine.h"
 #include "lsm/pipeline/BuildApp.h"
 #include "lsm/registerAllClasses.h"
 
@@ -21,7 +22,7 @@ int main(int argc, char** argv)
 		TCLAP::ValueArg<std::string> method("m", "method", "stereo method (overrides [build] method): cs", false, "", "NAME", cmd);
 		TCLAP::SwitchArg overlays("", "overlays", "write per-frame label overlays into <out>/overlays/", cmd);
 		TCLAP::SwitchArg quiet("q", "quiet", "no progress lines", cmd);
-		cmd.parse(argc, argv);
+		if (!cmd.parse(argc, argv)) return lsm::exitStatusAfterParse(cmd, argc, argv, std::cerr);  // --help, --version or a usage error (printed)
 		return lsm::pipeline::runBuildApp({rawlog.getValue(), config.getValue(), out.getValue(), gt.getValue(), frames.getValue(), method.getValue(),
 										   overlays.getValue(), quiet.getValue()},
 										  std::cout, std::cerr);

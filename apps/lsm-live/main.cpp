@@ -5,6 +5,7 @@
 #include <iostream>
 #include <memory>
 
+#include "lsm/core/CommandLine.h"
 #include "LiveView.h"
 #include "lsm/live/LiveApp.h"
 #include "lsm/live/register.h"
@@ -23,7 +24,7 @@ int main(int argc, char** argv)
 		TCLAP::ValueArg<double> duration("d", "duration", "stop after this many seconds (0 = until Ctrl+C or the sensors end)", false, 0, "S", cmd);
 		TCLAP::MultiArg<std::string> set("s", "set", "override a key: section.key=value (repeatable)", false, "S.K=V", cmd);
 		TCLAP::SwitchArg headless("", "headless", "no window", cmd);
-		cmd.parse(argc, argv);
+		if (!cmd.parse(argc, argv)) return lsm::exitStatusAfterParse(cmd, argc, argv, std::cerr);  // --help, --version or a usage error (printed)
 		lsm::live::LiveOptions opt{config.getValue(), out.getValue(), record.getValue(), duration.getValue(), {}};
 		for (const auto& s : set.getValue())
 		{

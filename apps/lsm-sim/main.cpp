@@ -4,6 +4,7 @@
 
 #include <iostream>
 
+#include "lsm/core/CommandLine.h"
 #include "lsm/registerAllClasses.h"
 #include "lsm/sim/SimApp.h"
 
@@ -18,7 +19,7 @@ int main(int argc, char** argv)
 		TCLAP::ValueArg<std::string> out("o", "out", "output folder", true, "", "DIR", cmd);
 		TCLAP::ValueArg<int> frames("n", "frames", "stop after N stereo frames (0 = whole route)", false, 0, "N", cmd);
 		TCLAP::SwitchArg quiet("q", "quiet", "no progress output", cmd);
-		cmd.parse(argc, argv);
+		if (!cmd.parse(argc, argv)) return lsm::exitStatusAfterParse(cmd, argc, argv, std::cerr);  // --help, --version or a usage error (printed)
 		return lsm::sim::runSimApp({scene.getValue(), config.getValue(), out.getValue(), frames.getValue(), quiet.getValue()}, std::cout);
 	}
 	catch (const std::exception& e)

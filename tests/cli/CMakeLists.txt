@@ -1,0 +1,14 @@
+# Command-line behaviour of every app, run on the built binaries:
+#  - `--help` prints the usage and exits 0 (MRPT's TCLAP returns from parse() instead of exiting,
+#    so an app that ignored parse()'s result went on with empty arguments and failed);
+#  - no arguments: the usage error names the missing arguments (--out is required by all four), exits non-zero, and nothing else
+#    runs (no second error from the empty values, no display opened by lsm-live).
+foreach(app lsm-build lsm-sim lsm-import lsm-live)
+  add_test(NAME cli.${app}.help
+    COMMAND bash -c "set -o pipefail; out=$(\"$0\" --help 2>&1) || exit 1; grep -q USAGE <<< \"$out\""
+            $<TARGET_FILE:${app}>)
+  add_test(NAME cli.${app}.missing_arguments
+    COMMAND bash -c "out=$(\"$0\" 2>&1); rc=$?; echo \"$out\"; [ $rc -ne 0 ] && grep -q 'missing required argument(s): .*--out' <<< \"$out\" && ! grep -q 'error: ====' <<< \"$out\""
+            $<TARGET_FILE:${app}>)
+  set_tests_properties(cli.${app}.help cli.${app}.missing_arguments PROPERTIES LABELS cli TIMEOUT 60)
+endforeach()
