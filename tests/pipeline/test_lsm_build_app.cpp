@@ -102,6 +102,11 @@ TEST_F(LsmBuildApp, ReportCountsEveryFrameWithTimingsAndPoseError)
 	EXPECT_FALSE(j["truncated"].get<bool>());
 	EXPECT_EQ(j["method"], "cs");
 	EXPECT_EQ(j["pose"]["mode"], "icp");
+	// The search of the shipped [stereo_cs]: 64 disparities (min_depth_m 1.1 needs only 31 for this
+	// rig: 320 px wide, 60 deg -> f = 160 / tan 30 deg = 277.13 px, B = 0.12 m, f B / 1.1 = 30.2 px).
+	EXPECT_EQ(j["stereo_search"]["max_disparity_px"].get<double>(), 63.0);
+	EXPECT_NEAR(j["stereo_search"]["nearest_depth_m"].get<double>(), 277.128 * 0.12 / 63, 1e-3);
+	EXPECT_TRUE(contains(full_run_.out, "searched disparities up to 63 px: nearest depth measured 0.53 m")) << full_run_.out;
 	const int n = shippedSafetyEveryN();
 	for (const auto& s : kStages)
 	{

@@ -8,6 +8,7 @@
 
 #include "StereoTestData.h"
 #include "lsm/stereo/CorrelationStereo.h"
+#include "lsm/stereo/StereoRig.h"
 
 namespace lsm::stereo
 {
@@ -189,6 +190,52 @@ TEST_P(CorrelationStereoTest, RejectsBadImages)
 	EXPECT_THROW(cs.compute(cv::Mat(), a, d), std::invalid_argument);
 	EXPECT_THROW(cs.compute(cv::Mat(kH, kW, CV_16UC1), cv::Mat(kH, kW, CV_16UC1), d), std::invalid_argument);
 	EXPECT_THROW(cs.compute(cv::Mat(kH, 30, CV_8UC3), cv::Mat(kH, 30, CV_8UC3), d), std::invalid_argument);	// narrower than the range
+}
+
+TEST_P(CorrelationStereoTest, MinDepthWidensTheSearchForTheRig)
+{
+	// A plane 1.5 m away seen by a rig with f * B = 500 px * 0.3 m = 150 px m: disparity 100 px,
+	// beyond the configured 64. min_depth_m = 1.1 asks for ceil(150 / 1.1) = 137 -> 138 disparities
+	// (0..137), rounded up to 144.
+	constexpr int kShift = 100, kWide = 480;
+	const cv::Mat scene = testdata::randomTexture(kWide + kShift, kH, 1.0, 40.0, 11);
+	const auto pair = testdata::shiftedPair(scene, kWide, kShift);
+	StereoRig rig;
+	rig.width = kWide, rig.height = kH, rig.fx = rig.fy = 500, rig.cx = kWide / 2.0, rig.cy = kH / 2.0, rig.baseline_m = 0.3;
+	auto p = baseParams();
+	p.num_disparities = 64;
+	const cv::Rect interior(200, 40, kWide - 240, kH - 80);	 // right of the widest search's invalid strip
+	{
+		CorrelationStereo off(GetParam(), p);  // min_depth_m = 0: the configured search
+		off.setRig(rig);
+		EXPECT_EQ(off.maxDisparityPx(), 63);
+		cv::Mat d;
+		off.compute(testdata::bgr(pair.left), testdata::bgr(pair.right), d);
+		EXPECT_LT(roiStats(d, interior, kShift, 0.5).correct, 0.05);  // 100 px is outside 0..63
+	}
+	p.min_depth_m = 1.1;
+	CorrelationStereo cs(GetParam(), p);
+	EXPECT_EQ(cs.numDisparitiesFor(rig), 144);
+	EXPECT_EQ(cs.maxDisparityPx(), 63);  // no rig yet: as configured
+	cs.setRig(rig);
+	EXPECT_EQ(cs.maxDisparityPx(), 143);
+	cv::Mat d;
+	cs.compute(testdata::bgr(pair.left), testdata::bgr(pair.right), d);
+	const auto s = roiStats(d, interior, kShift, 0.5);
+	EXPECT_NEAR(s.median, kShift, 0.25);
+	EXPECT_GT(s.correct, 0.90);
+	// The configured count is the floor, 256 the ceiling, the image width a limit.
+	StereoRig small = rig;
+	small.fx = 100, small.baseline_m = 0.1;	// 10 px m: 10 disparities would do
+	EXPECT_EQ(cs.numDisparitiesFor(small), 64);
+	StereoRig kitti = rig;
+	kitti.width = 1241, kitti.fx = 718.856, kitti.baseline_m = 0.537;  // 386 px m: 352 needed
+	EXPECT_EQ(cs.numDisparitiesFor(kitti), 256);
+	StereoRig narrow = kitti;
+	narrow.width = 200;  // 200 - block size, down to 16: at most 176 (BM: 11 px block) / 192 (SGBM: 5)
+	EXPECT_EQ(cs.numDisparitiesFor(narrow), GetParam() == Matcher::BM ? 176 : 192);
+	cs.setRig(small);  // back to the configured search
+	EXPECT_EQ(cs.maxDisparityPx(), 63);
 }
 
 INSTANTIATE_TEST_SUITE_P(Matchers, CorrelationStereoTest, ::testing::Values(Matcher::BM, Matcher::SGBM), matcherName);

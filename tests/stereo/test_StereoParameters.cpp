@@ -29,8 +29,9 @@ void load(const std::string& text)
 TEST(CorrelationStereoParameters, LoadsKeysAndKeepsDefaultsOfAbsentOnes)
 {
 	CorrelationStereo::Parameters p;
-	p.loadFromConfigFile(ini("[stereo_cs]\nmethod = sgbm\nnum_disparities = 96\nlr_check = fast\nsgbm_mode = sgbm\nmultiscale = true\n"), "stereo_cs");
+	p.loadFromConfigFile(ini("[stereo_cs]\nmethod = sgbm\nnum_disparities = 96\nmin_depth_m = 1.5\nlr_check = fast\nsgbm_mode = sgbm\nmultiscale = true\n"), "stereo_cs");
 	EXPECT_EQ(p.num_disparities, 96);
+	EXPECT_DOUBLE_EQ(p.min_depth_m, 1.5);
 	EXPECT_EQ(p.lr_check, "fast");
 	EXPECT_EQ(p.sgbm_mode, "sgbm");
 	EXPECT_TRUE(p.multiscale);
@@ -47,6 +48,7 @@ TEST(CorrelationStereoParameters, BadValuesNameSectionAndKey)
 	EXPECT_TRUE(contains(configErrorOf([] { load("[stereo_cs]\nsgbm_mode = 5way\n"); }), "[stereo_cs] sgbm_mode"));
 	EXPECT_TRUE(contains(configErrorOf([] { load("[stereo_cs]\nsgbm_p1 = 2000\nsgbm_p2 = 1000\n"); }), "[stereo_cs] sgbm_p2"));
 	EXPECT_TRUE(contains(configErrorOf([] { load("[stereo_cs]\nmin_texture = -1\n"); }), "[stereo_cs] min_texture"));
+	EXPECT_TRUE(contains(configErrorOf([] { load("[stereo_cs]\nmin_depth_m = -0.5\n"); }), "[stereo_cs] min_depth_m"));
 	EXPECT_TRUE(contains(configErrorOf([] { load("[stereo_cs]\nmultiscale = sometimes\n"); }), "[stereo_cs] multiscale"));
 }
 

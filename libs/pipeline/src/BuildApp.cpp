@@ -119,6 +119,9 @@ int runBuildApp(const BuildOptions& opt, std::ostream& out, std::ostream& err)
 	const BuildReport report(mb, opt, src, frame_error, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
 							 cfg.getContent());
 	report.write(opt.out_dir, out);
+	if (mb.maxDisparityPx() > 0)
+		out << "lsm-build: stereo searched disparities up to " << mb.maxDisparityPx() << " px: nearest depth measured " << std::fixed << std::setprecision(2)
+			<< mb.nearestDepthM() << " m ([stereo_cs] num_disparities, min_depth_m)\n" << std::defaultfloat;
 	out << "lsm-build: " << mb.framesProcessed() << " frames processed; outputs in " << opt.out_dir
 		<< " (safety_map.png, labels.png, report.json, scene.3Dscene)\n";
 	if (!frame_error.empty())

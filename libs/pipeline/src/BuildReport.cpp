@@ -210,6 +210,7 @@ BuildReport::BuildReport(const MapBuilder& mb, const BuildOptions& opt, const Ra
 	j_["frames_without_pose"] = mb.framesWithoutPose();
 	j_["disparity_valid_fraction_mean"] = mb.meanValidDisparity();
 	j_["points_per_frame_mean"] = mb.meanPointsPerFrame();
+	j_["stereo_search"] = {{"max_disparity_px", mb.maxDisparityPx()}, {"nearest_depth_m", mb.nearestDepthM()}};
 	j_["seconds"] = seconds;
 	j_["truncated"] = src.truncated();
 	if (src.truncated()) j_["truncation"] = src.problem();

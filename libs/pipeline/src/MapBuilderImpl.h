@@ -26,6 +26,7 @@ struct MapBuilder::Prepared
 	cv::Mat kinds;	//!< ss: the plane kind mask of this frame
 	stereo::SegmentationStereo::StepTimes ss_times;
 	double image_ms = 0, rectify_ms = 0, disparity_ms = 0;
+	double max_disparity_px = 0;  //!< the search of this frame's disparity (after setRig)
 };
 
 struct MapBuilder::Impl

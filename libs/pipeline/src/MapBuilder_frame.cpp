@@ -45,6 +45,7 @@ std::shared_ptr<MapBuilder::Prepared> MapBuilder::prepareFrame(const std::shared
 		t0 = std::chrono::steady_clock::now();
 		wk.disparity->setRig(p->pair.rig);	// ss: world planes in the robot frame
 		wk.disparity->compute(p->pair.left, p->pair.right, p->disparity);
+		p->max_disparity_px = wk.disparity->maxDisparityPx();
 		p->disparity_ms = msSince(t0);
 		if (wk.ss) p->ss_times = wk.ss->lastTimes(), p->kinds = wk.ss->planeKindMask().clone();
 	}
@@ -97,6 +98,8 @@ void MapBuilder::stereoFrame(const Prepared& prep, const mrpt::poses::CPose3D& T
 	const cv::Mat& disparity = prep.disparity;
 	const auto& pair = prep.pair;
 	timer_.add("disparity", prep.disparity_ms);
+	max_disparity_px_ = prep.max_disparity_px;
+	if (max_disparity_px_ > 0) nearest_depth_m_ = pair.rig.depthFromDisparity(max_disparity_px_);
 	sum_valid_ += static_cast<double>(cv::countNonZero(disparity >= 0)) / std::max<size_t>(1, disparity.total());
 	{
 		StageTimer::Scope s(timer_, "points");

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "DisparityFilters.h"
+#include "lsm/stereo/StereoRig.h"
 
 namespace lsm::stereo
 {
@@ -71,8 +72,35 @@ void toGrey(const cv::Mat& in, cv::Mat& grey)
 CorrelationStereo::CorrelationStereo(Matcher matcher, const Parameters& p) : matcher_(matcher), p_(p)
 {
 	p_.validate();
+	configured_num_disparities_ = p_.num_disparities;
+	buildMatchers();
+}
+
+void CorrelationStereo::buildMatchers()
+{
 	stereo_ = matcher_ == Matcher::BM ? makeBM(p_) : makeSGBM(p_);
+	coarse_.reset();
 	if (p_.multiscale) coarse_ = std::make_unique<CorrelationStereo>(matcher_, p_.halfResolution());
+}
+
+int CorrelationStereo::numDisparitiesFor(const StereoRig& rig) const
+{
+	if (p_.min_depth_m <= 0 || !(rig.fx > 0) || !(rig.baseline_m > 0)) return configured_num_disparities_;
+	// The search covers [min_disparity, min_disparity + n - 1]; the nearest depth's disparity must be in it.
+	const double d_near = rig.disparityFromDepth(p_.min_depth_m);
+	const int need = static_cast<int>(std::ceil(d_near)) - p_.min_disparity + 1;
+	int n = std::clamp((std::max(need, configured_num_disparities_) + 15) / 16 * 16, 16, 256);
+	// The matcher needs min_disparity + n + block size <= the image width.
+	if (rig.width > 0) n = std::min(n, std::max(configured_num_disparities_, (rig.width - p_.min_disparity - p_.blockSize(matcher_)) / 16 * 16));
+	return n;
+}
+
+void CorrelationStereo::setRig(const StereoRig& rig)
+{
+	const int n = numDisparitiesFor(rig);
+	if (n == p_.num_disparities) return;
+	p_.num_disparities = n;
+	buildMatchers();
 }
 
 CorrelationStereo::~CorrelationStereo() = default;

@@ -30,10 +30,11 @@ int roundUpTo16(int v) { return (v + 15) / 16 * 16; }
 void CorrelationStereo::Parameters::loadFromConfigFile(const mrpt::config::CConfigFileBase& cfg, const std::string& section)
 {
 	requireKnownKeys(cfg, section,
-					 {"method", "num_disparities", "min_disparity", "uniqueness_ratio", "lr_check", "lr_max_diff_px", "min_texture", "min_correlation", "correlation_window",
+					 {"method", "num_disparities", "min_depth_m", "min_disparity", "uniqueness_ratio", "lr_check", "lr_max_diff_px", "min_texture", "min_correlation", "correlation_window",
 					  "speckle_window_size", "speckle_range_px", "multiscale", "pad_left_border", "bm_block_size", "bm_pre_filter_cap", "bm_texture_threshold",
 					  "sgbm_block_size", "sgbm_mode", "sgbm_p1", "sgbm_p2", "sgbm_pre_filter_cap", "sgbm_use_color"});
 	LSM_LOAD_PARAM(num_disparities);
+	LSM_LOAD_PARAM(min_depth_m);
 	LSM_LOAD_PARAM(min_disparity);
 	LSM_LOAD_PARAM(uniqueness_ratio);
 	LSM_LOAD_PARAM(lr_check);
@@ -61,6 +62,7 @@ void CorrelationStereo::Parameters::validate(const std::string& section) const
 {
 	requireInRange(section, "num_disparities", num_disparities, 16, 256);
 	if (num_disparities % 16 != 0) throwConfigError(section, "num_disparities", "value " + std::to_string(num_disparities) + " must be a multiple of 16");
+	requireInRange(section, "min_depth_m", min_depth_m, 0, 100);
 	requireInRange(section, "min_disparity", min_disparity, 0, 256);
 	requireInRange(section, "uniqueness_ratio", uniqueness_ratio, 0, 100);
 	requireOneOf(section, "lr_check", lr_check, {"none", "fast", "full"});
@@ -89,6 +91,7 @@ void CorrelationStereo::Parameters::validate(const std::string& section) const
 void CorrelationStereo::Parameters::saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const
 {
 	MRPT_SAVE_CONFIG_VAR_COMMENT(num_disparities, "disparities searched [px], multiple of 16, [16, 256]");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(min_depth_m, "nearest depth searched: widens num_disparities for the rig (f*B/min_depth_m, <= 256) [m]; 0 = off");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(min_disparity, "smallest disparity searched [px], [0, 256]");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(uniqueness_ratio, "margin of the best over the 2nd best cost [%], [0, 100]");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(lr_check, "left-right check: none | fast (OpenCV disp12MaxDiff) | full (second match)");

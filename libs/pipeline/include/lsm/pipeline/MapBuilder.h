@@ -154,6 +154,10 @@ class MapBuilder
 	/** Mean share of left pixels with a valid disparity, and mean 3D points per frame. */
 	double meanValidDisparity() const { return frame_poses_.empty() ? 0 : sum_valid_ / frame_poses_.size(); }
 	double meanPointsPerFrame() const { return frame_poses_.empty() ? 0 : sum_points_ / frame_poses_.size(); }
+	/** The last stereo frame's disparity search: its largest disparity [px] and the depth of it
+	 * with that frame's rig, the nearest depth measured [m] (0, 0 before a stereo frame). */
+	double maxDisparityPx() const { return max_disparity_px_; }
+	double nearestDepthM() const { return nearest_depth_m_; }
 	const Parameters& parameters() const { return p_; }
 	/** @} */
 
@@ -196,6 +200,7 @@ class MapBuilder
 	int stereo_seen_ = 0, frames_no_pose_ = 0, since_safety_ = 0;
 	int last_frame_ = -1;  //!< stereo frame index of the last processed frame
 	double last_obs_t_ = 0, sum_valid_ = 0, sum_points_ = 0;
+	double max_disparity_px_ = 0, nearest_depth_m_ = 0;
 	mrpt::poses::CPose3D last_pose_;
 	/** Per stereo worker, the newest frame's background job; each job waits for the one before it on
 	 * the same worker (a rectifier and a matcher serve one frame at a time). Last member: destroyed

@@ -73,6 +73,12 @@ class CorrelationStereo : public DisparityAlgorithm
 	{
 		/** @name Both matchers @{ */
 		int num_disparities = 64;  //!< disparities searched [px], multiple of 16 in [16, 256]; 64 -> Z >= f*B/64
+		/** Nearest depth the search must cover [m]; 0 = num_disparities as given. Otherwise setRig()
+		 * widens the search, when the pair's rig needs it, to f * baseline / min_depth_m (rounded up
+		 * to 16, at most 256): num_disparities is then the smallest search. A rig with a longer
+		 * baseline or focal length (KITTI: f * B = 388 px m, 64 disparities only reach 6 m) no
+		 * longer loses everything nearer without a word. [0, 100] */
+		double min_depth_m = 0.0;
 		int min_disparity = 0;	//!< smallest disparity searched [px], [0, 256]
 		int uniqueness_ratio = 10;	//!< best cost must beat the 2nd best by this margin [%], [0, 100]
 		std::string lr_check = "fast";	//!< left-right check: none | fast | full
@@ -116,6 +122,11 @@ class CorrelationStereo : public DisparityAlgorithm
 	void compute(const cv::Mat& left_bgr, const cv::Mat& right_bgr, cv::Mat& disparity_px) override;
 	std::string name() const override { return matcher_ == Matcher::BM ? "bm" : "sgbm"; }
 	double maxDisparityPx() const override { return p_.min_disparity + p_.num_disparities - 1; }
+	/** Widens the search for `rig` as min_depth_m asks (rebuilding the matcher when it changes). */
+	void setRig(const StereoRig& rig) override;
+	/** Disparities the search needs to reach min_depth_m with `rig`: at least the configured
+	 * num_disparities, rounded up to 16, at most 256 (= the configured count when min_depth_m = 0). */
+	int numDisparitiesFor(const StereoRig& rig) const;
 
 	const Parameters& parameters() const { return p_; }
 	Matcher matcher() const { return matcher_; }
@@ -131,8 +142,11 @@ class CorrelationStereo : public DisparityAlgorithm
 	void applyLeftRightCheck(cv::Mat& disparity16);
 	void applyMultiscaleFill(const cv::Mat& left, const cv::Mat& right, cv::Mat& disparity16);
 
+	void buildMatchers();
+
 	Matcher matcher_;
 	Parameters p_;
+	int configured_num_disparities_ = 0;  //!< num_disparities of the parameters (setRig only widens)
 	cv::Ptr<cv::StereoMatcher> stereo_;
 	std::unique_ptr<CorrelationStereo> coarse_;	 //!< half-resolution level (multiscale)
 	cv::Mat grey_left_, grey_right_, in_left_, in_right_, flip_left_, flip_right_, disp_right_, speckle_buf_;
