@@ -1,10 +1,10 @@
 // lsm-build: rawlog + config -> local safety map, 3D model, timings, optional evaluation.
 #include <mrpt/3rdparty/tclap/CmdLine.h>
-#include <mrpt/core/exceptions.h>
 
 #include <iostream>
 
 #include "lsm/core/CommandLine.h"
+#include "lsm/core/ErrorText.h"
 #include "lsm/pipeline/BuildApp.h"
 #include "lsm/registerAllClasses.h"
 
@@ -19,7 +19,7 @@ int main(int argc, char** argv)
 		TCLAP::ValueArg<std::string> out("o", "out", "output folder", true, "", "DIR", cmd);
 		TCLAP::ValueArg<std::string> gt("g", "gt", "ground-truth folder (lsm-sim's gt/): prints Table II", false, "", "DIR", cmd);
 		TCLAP::ValueArg<std::string> frames("f", "frames", "stereo frames A:B to process (B exclusive)", false, "", "A:B", cmd);
-		TCLAP::ValueArg<std::string> method("m", "method", "stereo method (overrides [build] method): cs", false, "", "NAME", cmd);
+		TCLAP::ValueArg<std::string> method("m", "method", "method (overrides [build] method): cs | ss | md | cs+md | ss+md", false, "", "NAME", cmd);
 		TCLAP::SwitchArg overlays("", "overlays", "write per-frame label overlays into <out>/overlays/", cmd);
 		TCLAP::SwitchArg quiet("q", "quiet", "no progress lines", cmd);
 		if (!cmd.parse(argc, argv)) return lsm::exitStatusAfterParse(cmd, argc, argv, std::cerr);  // --help, --version or a usage error (printed)
@@ -29,7 +29,7 @@ int main(int argc, char** argv)
 	}
 	catch (const std::exception& e)
 	{
-		std::cerr << "lsm-build: error: " << mrpt::exception_to_str(e) << std::endl;
+		std::cerr << "lsm-build: error: " << lsm::errorText(e) << std::endl;
 		return 1;
 	}
 }

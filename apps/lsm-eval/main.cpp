@@ -1,8 +1,8 @@
 // lsm-eval: safety maps (and later disparity images) vs ground truth. Logic: lsm::eval::EvalApp.
-#include <mrpt/core/exceptions.h>
 
 #include <iostream>
 
+#include "lsm/core/ErrorText.h"
 #include "lsm/eval/EvalApp.h"
 #include "lsm/registerAllClasses.h"
 
@@ -18,7 +18,7 @@ int main(int argc, char** argv)
 	}
 	catch (const std::exception& e)
 	{
-		std::cerr << "lsm-eval: error: " << mrpt::exception_to_str(e) << std::endl;
+		std::cerr << "lsm-eval: error: " << lsm::errorText(e) << std::endl;
 		return 1;
 	}
 }

@@ -1,12 +1,12 @@
 // lsm-import: folders of rectified stereo pairs + calibration (KITTI, Middlebury, ROS/OpenCV YAML) -> MRPT rawlog.
 #include <mrpt/3rdparty/tclap/CmdLine.h>
-#include <mrpt/core/exceptions.h>
 
 #include <array>
 #include <iostream>
 #include <memory>
 
 #include "lsm/core/CommandLine.h"
+#include "lsm/core/ErrorText.h"
 #include "lsm/importer/ImportApp.h"
 
 int main(int argc, char** argv)
@@ -41,7 +41,7 @@ int main(int argc, char** argv)
 	}
 	catch (const std::exception& e)
 	{
-		std::cerr << "lsm-import: error: " << mrpt::exception_to_str(e) << std::endl;
+		std::cerr << "lsm-import: error: " << lsm::errorText(e) << std::endl;
 		return 1;
 	}
 }

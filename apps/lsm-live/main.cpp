@@ -1,11 +1,12 @@
 // lsm-live: sensors through MRPT hwdrivers ([SENSOR] sections as in rawlog-grabber) -> safety map in real time.
 #include <mrpt/3rdparty/tclap/CmdLine.h>
-#include <mrpt/core/exceptions.h>
 
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 #include "lsm/core/CommandLine.h"
+#include "lsm/core/ErrorText.h"
 #include "LiveView.h"
 #include "lsm/live/LiveApp.h"
 #include "lsm/live/register.h"
@@ -19,12 +20,18 @@ int main(int argc, char** argv)
 		lsm::registerAllClasses_lsm_live();
 		TCLAP::CmdLine cmd("lsm-live: live local safety map from stereo + laser + odometry through MRPT hardware drivers (Ctrl+C stops and saves)", ' ', "0.1");
 		TCLAP::ValueArg<std::string> config("c", "config", "live configuration: [SENSOR] sections + [live] (e.g. config/live-stereo-laser.ini)", true, "", "FILE", cmd);
-		TCLAP::ValueArg<std::string> out("o", "out", "output folder (DESIGN §2 files, written every [live] save_every_s and at the end)", true, "", "DIR", cmd);
+		TCLAP::ValueArg<std::string> out("o", "out", "output folder (the map files of lsm-build, written every [live] save_every_s and at the end)", true, "", "DIR", cmd);
 		TCLAP::ValueArg<std::string> record("", "record", "also record every received observation to this rawlog", false, "", "FILE", cmd);
 		TCLAP::ValueArg<double> duration("d", "duration", "stop after this many seconds (0 = until Ctrl+C or the sensors end)", false, 0, "S", cmd);
 		TCLAP::MultiArg<std::string> set("s", "set", "override a key: section.key=value (repeatable)", false, "S.K=V", cmd);
 		TCLAP::SwitchArg headless("", "headless", "no window", cmd);
 		if (!cmd.parse(argc, argv)) return lsm::exitStatusAfterParse(cmd, argc, argv, std::cerr);  // --help, --version or a usage error (printed)
+		if (!(duration.getValue() >= 0))
+		{
+			std::ostringstream msg;
+			msg << "--duration " << duration.getValue() << ": must be >= 0 (0 = until Ctrl+C or the sensors end)";
+			throw std::invalid_argument(msg.str());
+		}
 		lsm::live::LiveOptions opt{config.getValue(), out.getValue(), record.getValue(), duration.getValue(), {}};
 		for (const auto& s : set.getValue())
 		{
@@ -40,7 +47,7 @@ int main(int argc, char** argv)
 	}
 	catch (const std::exception& e)
 	{
-		std::cerr << "lsm-live: error: " << mrpt::exception_to_str(e) << std::endl;
+		std::cerr << "lsm-live: error: " << lsm::errorText(e) << std::endl;
 		return 1;
 	}
 }

@@ -1,10 +1,10 @@
 // lsm-sim: scene file -> simulated stereo + laser + odometry rawlog and ground truth.
 #include <mrpt/3rdparty/tclap/CmdLine.h>
-#include <mrpt/core/exceptions.h>
 
 #include <iostream>
 
 #include "lsm/core/CommandLine.h"
+#include "lsm/core/ErrorText.h"
 #include "lsm/registerAllClasses.h"
 #include "lsm/sim/SimApp.h"
 
@@ -24,7 +24,7 @@ int main(int argc, char** argv)
 	}
 	catch (const std::exception& e)
 	{
-		std::cerr << "lsm-sim: error: " << mrpt::exception_to_str(e) << std::endl;
+		std::cerr << "lsm-sim: error: " << lsm::errorText(e) << std::endl;
 		return 1;
 	}
 }

@@ -12,3 +12,11 @@ foreach(app lsm-build lsm-sim lsm-import lsm-live)
             $<TARGET_FILE:${app}>)
   set_tests_properties(cli.${app}.help cli.${app}.missing_arguments PROPERTIES LABELS cli TIMEOUT 60)
 endforeach()
+# A bad value stops TCLAP before the arguments after it: those are given, not missing.
+add_test(NAME cli.lsm-sim.bad_value_is_not_a_missing_argument
+  COMMAND bash -c "out=$(\"$0\" -n abc -s scene.yaml -o out 2>&1); rc=$?; echo \"$out\"; [ $rc -ne 0 ] && grep -q 'abc' <<< \"$out\" && ! grep -q 'missing required' <<< \"$out\""
+          $<TARGET_FILE:lsm-sim>)
+add_test(NAME cli.lsm-live.negative_duration
+  COMMAND bash -c "out=$(\"$0\" -c none.ini -o out -d -5 --headless 2>&1); rc=$?; echo \"$out\"; [ $rc -ne 0 ] && grep -q -- '--duration -5: must be >= 0' <<< \"$out\""
+          $<TARGET_FILE:lsm-live>)
+set_tests_properties(cli.lsm-sim.bad_value_is_not_a_missing_argument cli.lsm-live.negative_duration PROPERTIES LABELS cli TIMEOUT 60)

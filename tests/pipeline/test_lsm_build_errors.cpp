@@ -89,6 +89,79 @@ TEST_F(LsmBuildInputErrors, NeitherLaserNorOdometryIsAnError)
 	EXPECT_FALSE(fs::exists(path("out/report.json")));
 }
 
+TEST_F(LsmBuildInputErrors, ShortStereoOnlyRawlogIsAnErrorBeforeAnythingIsWritten)
+{
+	// 5 stereo frames (0.27 s at 15 Hz), under [pose] source_wait_s = 2 s: the run used to end with
+	// exit code 0, no frame processed and no word.
+	const std::string raw = path("short/short.rawlog");
+	rewriteRawlog(rawlog(), raw, [](const CObservation::Ptr& o, int stereo) -> CObservation::Ptr { return stereo >= 0 && stereo < 5 ? o : nullptr; });
+	ASSERT_EQ(stereoTimes(raw).size(), 5u);
+	const auto r = build("", raw);
+	EXPECT_EQ(r.exit_code, 1) << r.all();
+	expectNamed(r, {"lsm-build: error:", "no 2D laser scans", "odometry", "trajectory_file"});
+	EXPECT_FALSE(fs::exists(path("out")));	// decided before the output folder is made
+}
+
+TEST_F(LsmBuildInputErrors, MissingImagesFolderIsAnErrorBeforeAnythingIsWritten)
+{
+	const std::string raw = path("noimages/noimages.rawlog");
+	filterRawlog(rawlog(), raw, {"STEREO", "LIDAR", "ODOMETRY"});
+	fs::remove(RawlogWriter::imagesDirFor(raw));  // the link to the images
+	const auto r = build("", raw);
+	EXPECT_EQ(r.exit_code, 1) << r.all();
+	expectNamed(r, {"lsm-build: error:", raw, "stores its images externally", "noimages_Images", "does not exist"});
+	EXPECT_FALSE(fs::exists(path("out")));
+}
+
+TEST_F(LsmBuildInputErrors, IncompleteGroundTruthFolderIsAnErrorBeforeTheRun)
+{
+	// A copy of gt/ without visible.png: used to be found only after every frame was processed.
+	const std::string gt = path("gt_novis");
+	fs::create_directories(gt);
+	for (const auto& e : fs::directory_iterator(gtDir()))
+		if (e.path().filename() != "visible.png") fs::copy(e.path(), gt / e.path().filename());
+	const auto r = build("-g '" + gt + "'");
+	EXPECT_EQ(r.exit_code, 1) << r.all();
+	expectNamed(r, {"lsm-build: error:", gt, "visible.png"});
+	EXPECT_FALSE(fs::exists(path("out")));
+	const auto r2 = build("-g '" + path("nowhere") + "'");
+	EXPECT_EQ(r2.exit_code, 1) << r2.all();
+	expectNamed(r2, {"lsm-build: error:", path("nowhere"), "does not exist"});
+}
+
+TEST_F(LsmBuildInputErrors, FrameRangeIsCheckedAgainstTheRawlog)
+{
+	const int frames = static_cast<int>(stereoTimes(rawlog()).size());
+	const std::string past = std::to_string(frames) + ":" + std::to_string(frames + 10);
+	const auto r = build("--frames " + past);
+	EXPECT_EQ(r.exit_code, 1) << r.all();
+	expectNamed(r, {"lsm-build: error:", "frames " + past, "has " + std::to_string(frames) + " stereo frames"});
+	EXPECT_FALSE(fs::exists(path("out")));
+	// A range ending past the last frame is clamped, with a warning, and scored on what it saw:
+	// the cells the truth first sees after its last frame are left out.
+	const int first = frames - 5;
+	const auto r2 = build("--frames " + std::to_string(first) + ":" + std::to_string(frames + 10) + " -g '" + gtDir() + "'");
+	ASSERT_EQ(r2.exit_code, 0) << r2.all();
+	expectNamed(r2, {"WARNING", "processing " + std::to_string(first) + ":" + std::to_string(frames)});
+	const auto j = readJson(path("out/report.json"));
+	EXPECT_EQ(j["frames_processed"].get<int>(), 5);
+	EXPECT_FALSE(j.contains("scored_until_frame"));	 // it reached the route's last frame
+	// A range stopping early: scored on the cells first seen by its last frame, counted by hand
+	// from the truth's first_visible_frame layer.
+	const int last = frames / 2;
+	const auto r3 = build("--frames 0:" + std::to_string(last + 1) + " -g '" + gtDir() + "'", rawlog(), "out_half");
+	ASSERT_EQ(r3.exit_code, 0) << r3.all();
+	const auto h = readJson(path("out_half/report.json"));
+	EXPECT_EQ(h["scored_until_frame"].get<int>(), last);
+	const SafetyMapData gt = readSafetyMap(gtDir());
+	long seen = 0, all = 0;
+	for (size_t i = 0; i < gt.visible.size(); ++i)
+		if (gt.visible[i] && gt.labels[i] != 0) ++all, seen += gt.first_frame[i] >= 0 && gt.first_frame[i] <= last;
+	ASSERT_GT(seen, 0);
+	ASSERT_LT(seen, all);
+	EXPECT_EQ(h["metrics"]["counts"]["scored"].get<long>(), seen);
+}
+
 TEST_F(LsmBuildInputErrors, NeitherLaserNorOdometryUsesTheTrajectoryFileWhenGiven)
 {
 	const std::string raw = path("stereoonly/stereoonly.rawlog");
@@ -230,7 +303,8 @@ TEST_F(LsmBuildConfigErrors, ValidInputRunsWithTheDefaultConfig)
 
 TEST_F(LsmBuildConfigErrors, UnknownKeyNamesSectionAndKey)
 {
-	for (const std::string section : {"safety", "build", "stereo_cs", "pose", "MetricMaps_logOddsVoxelMap_00_insertOpts"})
+	// [motion] too, though method cs does not use it: a typo there is reported all the same.
+	for (const std::string section : {"safety", "build", "stereo_cs", "pose", "motion", "MetricMaps_logOddsVoxelMap_00_insertOpts"})
 	{
 		SCOPED_TRACE(section);
 		const std::string cfg = writeConfig(path("bad.ini"), {{section, "max_stepp_m", "0.05"}});
@@ -239,6 +313,20 @@ TEST_F(LsmBuildConfigErrors, UnknownKeyNamesSectionAndKey)
 		expectNamed(r, {"lsm-build: error:", "[" + section + "] max_stepp_m: unknown key"});
 		EXPECT_FALSE(fs::exists(path("out_" + section + "/report.json")));
 	}
+}
+
+TEST_F(LsmBuildConfigErrors, UnknownSectionIsNamed)
+{
+	// A misspelt section used to be ignored: its keys silently took no effect.
+	const std::string cfg = writeConfig(path("bad.ini"), {{"safty", "max_step_m", "0.5"}});
+	const auto r = run("-q -r '" + raw_ + "' -c '" + cfg + "' -o '" + path("out") + "'");
+	EXPECT_EQ(r.exit_code, 1) << r.all();
+	expectNamed(r, {"lsm-build: error:", cfg, "unknown section [safty]", "safety"});
+	EXPECT_FALSE(fs::exists(path("out")));
+	// SS's initial matcher may read a section of its own.
+	const std::string ok = writeConfig(path("ok.ini"), {{"stereo_ss", "initial_section", "my_initial"}, {"my_initial", "method", "sgbm"}});
+	const auto r2 = run("-q -r '" + raw_ + "' -c '" + ok + "' -o '" + path("out2") + "'");
+	EXPECT_EQ(r2.exit_code, 0) << r2.all();
 }
 
 TEST_F(LsmBuildConfigErrors, BadValueNamesSectionAndKey)

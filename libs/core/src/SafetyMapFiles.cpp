@@ -68,7 +68,7 @@ std::string yamlText(const SafetyMapData& m)
 {
 	std::ostringstream s;
 	s.precision(9);
-	s << "# lsm safety map (DESIGN §2). Cell (0,0) is the lower-left (south-west) cell; images are north up.\n"
+	s << "# lsm safety map (format: README, lsm-build Outputs). Cell (0,0) is the lower-left (south-west) cell; images are north up.\n"
 	  << "image: labels.png\n"
 	  << "resolution: " << m.geom.resolution_m << "\n"
 	  << "origin: [" << m.geom.origin_x_m << ", " << m.geom.origin_y_m << ", 0.0]\n"

@@ -1,16 +1,23 @@
 #include "lsm/pipeline/BuildApp.h"
 
 #include <mrpt/config/CConfigFileMemory.h>
+#include <mrpt/obs/CObservation2DRangeScan.h>
+#include <mrpt/obs/CObservationOdometry.h>
 #include <mrpt/obs/CObservationStereoImages.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <iomanip>
 #include <ostream>
+#include <sstream>
 #include <stdexcept>
+#include <vector>
 
 #include "BuildReport.h"
 #include "lsm/core/FileUtils.h"
+#include "lsm/core/RawlogWriter.h"
 #include "lsm/pipeline/MapBuilder.h"
 #include "lsm/pipeline/PrefetchingSource.h"
 #include "lsm/pipeline/RawlogSource.h"
@@ -46,20 +53,67 @@ void parseFrameRange(const std::string& text, int& first, int& last)
 
 namespace
 {
-/** Counts the stereo frames up front (images are external, so this is quick) for progress and
- * for the "no stereo" error. */
-int countStereo(const std::string& rawlog)
+/** The stereo frames, counted up front (images are external, so this is quick) for progress, the
+ * frame range and the "no stereo" error; and whether their images are stored externally. */
+struct StereoCount
+{
+	int frames = 0;
+	bool external_images = false;
+	bool laser = false, odometry = false;  //!< the pose sources [pose] would use
+};
+
+StereoCount countStereo(const std::string& rawlog, const pose::PoseEstimator::Parameters& pp)
 {
 	RawlogSource src(rawlog);
-	int n = 0;
-	while (auto o = src.next()) n += std::dynamic_pointer_cast<mrpt::obs::CObservationStereoImages>(o) != nullptr;
-	return n;
+	StereoCount c;
+	auto ours = [](const std::string& want, const std::string& label) { return want.empty() || want == label; };
+	while (auto o = src.next())
+		if (const auto st = std::dynamic_pointer_cast<mrpt::obs::CObservationStereoImages>(o))
+		{
+			c.external_images |= st->imageLeft.isExternallyStored();
+			++c.frames;
+		}
+		else if (std::dynamic_pointer_cast<mrpt::obs::CObservation2DRangeScan>(o))
+			c.laser |= ours(pp.laser_label, o->sensorLabel);
+		else if (std::dynamic_pointer_cast<mrpt::obs::CObservationOdometry>(o))
+			c.odometry |= ours(pp.odometry_label, o->sensorLabel);
+	return c;
+}
+
+/** Everything --gt needs, checked before the first frame (not after the whole run). */
+void checkGroundTruthFolder(const std::string& dir)
+{
+	if (!fs::is_directory(dir)) throw std::runtime_error("ground-truth folder '" + dir + "' does not exist");
+	for (const char* f : {"safety_map.yaml", "labels.png", "visible.png"})
+		if (!fs::exists(fs::path(dir) / f))
+			throw std::runtime_error("ground-truth folder '" + dir + "' has no " + f + " (lsm-sim writes it into <out>/gt/)");
+}
+
+/** lsm-build's sections; a section not among them is a typo that would be ignored silently. */
+void checkSections(const mrpt::config::CConfigFileBase& cfg, const std::string& file)
+{
+	std::vector<std::string> known = {"build", "stereo_rectify", "stereo_cs", "stereo_ss", "stereo_points", "safety", "safety_ss",
+									  "motion",	 "pose",		   "pose_degeneracy", "MetricMaps"};
+	const std::string initial = cfg.read_string("stereo_ss", "initial_section", "");
+	if (!initial.empty()) known.push_back(initial);	 // SS's initial matcher may have a section of its own
+	const std::vector<std::string> prefixes = {"pose_icp_", "MetricMaps_"};	// MRPT's ICP-SLAM and map blocks
+	std::vector<std::string> sections;
+	cfg.getAllSections(sections);
+	for (const auto& s : sections)
+	{
+		if (s.empty() || std::find(known.begin(), known.end(), s) != known.end()) continue;
+		if (std::any_of(prefixes.begin(), prefixes.end(), [&](const std::string& p) { return s.rfind(p, 0) == 0; })) continue;
+		std::string list;
+		for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+		throw std::runtime_error("config '" + file + "': unknown section [" + s + "] (known: " + list + ", pose_icp_*, MetricMaps_*)");
+	}
 }
 
 mrpt::config::CConfigFileMemory loadConfig(const BuildOptions& opt)
 {
 	if (!fs::exists(opt.config)) throw std::runtime_error("config file '" + opt.config + "' does not exist");
 	mrpt::config::CConfigFileMemory cfg(readTextFile(opt.config));
+	checkSections(cfg, opt.config);
 	if (!opt.frames.empty())
 	{
 		int a = 0, b = -1;
@@ -76,30 +130,51 @@ int runBuildApp(const BuildOptions& opt, std::ostream& out, std::ostream& err)
 {
 	const auto t0 = std::chrono::steady_clock::now();
 	const auto cfg = loadConfig(opt);
-	if (!opt.gt_dir.empty() && !fs::exists(fs::path(opt.gt_dir) / "safety_map.yaml"))
-		throw std::runtime_error("ground-truth folder '" + opt.gt_dir + "' has no safety_map.yaml");
-	ensureWritableDirectory(opt.out_dir);
+	if (!opt.gt_dir.empty()) checkGroundTruthFolder(opt.gt_dir);
 	MapBuilder mb(cfg);
-	const int total = countStereo(opt.rawlog);
+	const StereoCount count = countStereo(opt.rawlog, mb.poseEstimator().parameters());
+	const int total = count.frames;
 	if (total == 0) throw std::runtime_error("rawlog '" + opt.rawlog + "' has no stereo observations (CObservationStereoImages)");
-	out << "lsm-build: rawlog " << opt.rawlog << " (" << total << " stereo frames), config " << opt.config << ", method "
-		<< mb.parameters().method << "\n";
+	// Without laser and odometry, the error (or the trajectory_file fallback) now, not after the run.
+	pose::PoseEstimator::resolveSources(mb.poseEstimator().parameters(), count.laser, count.odometry);
+	const std::string images_dir = RawlogWriter::imagesDirFor(opt.rawlog);
+	if (count.external_images && !fs::is_directory(images_dir))
+		throw std::runtime_error("rawlog '" + opt.rawlog + "' stores its images externally, but their folder '" + images_dir +
+								 "' does not exist (copy it beside the rawlog)");
+	// The frame range, against the frames the rawlog has.
+	const auto& bp = mb.parameters();
+	const int range_first = bp.first_frame, range_end = bp.last_frame < 0 ? total : std::min(bp.last_frame, total);
+	if (range_first >= total)
+		throw std::runtime_error("frames " + std::to_string(bp.first_frame) + ":" + (bp.last_frame < 0 ? std::string() : std::to_string(bp.last_frame)) +
+								 " ([build] first_frame / --frames): rawlog '" + opt.rawlog + "' has " + std::to_string(total) + " stereo frames (0.." +
+								 std::to_string(total - 1) + ")");
+	if (bp.last_frame > total)
+		err << "lsm-build: WARNING: frames " << bp.first_frame << ":" << bp.last_frame << " end past the rawlog's " << total << " stereo frames: processing "
+			<< range_first << ":" << range_end << "\n";
+	const int range_frames = range_end - range_first;
+	const bool whole = range_frames == total;
+	ensureWritableDirectory(opt.out_dir);
+	out << "lsm-build: rawlog " << opt.rawlog << " (" << total << " stereo frames";
+	if (!whole) out << ", processing " << range_first << ":" << range_end;
+	out << "), config " << opt.config << ", method " << bp.method << "\n";
 	if (opt.overlays) mb.setOverlayDir((fs::path(opt.out_dir) / "overlays").string());
 	mb.setFrameCallback([&](int frame, double, const mrpt::poses::CPose3D&) {
 		const int done = mb.framesProcessed();
-		if (opt.quiet || (done % 25 != 0 && frame != total - 1)) return;
+		if (opt.quiet || (done % 25 != 0 && frame != range_end - 1)) return;
 		const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-		out << "  frame " << frame + 1 << "/" << total << "  " << std::fixed << std::setprecision(1) << done / std::max(el, 1e-9)
-			<< " frames/s  ETA " << std::setprecision(0) << (total - frame - 1) * el / std::max(done, 1) << " s" << std::endl;
+		const auto flags = out.flags();
+		const auto precision = out.precision();
+		out << "  frame " << frame + 1 << "/" << total;
+		if (!whole) out << " (" << done << "/" << range_frames << " of the range)";
+		out << "  " << std::fixed << std::setprecision(1) << done / std::max(el, 1e-9) << " frames/s  ETA " << std::setprecision(0)
+			<< std::max(0, range_end - frame - 1) * el / std::max(done, 1) << " s" << std::endl;
+		out.flags(flags), out.precision(precision);
 	});
 	RawlogSource src(opt.rawlog);
-	if (!fs::is_directory(src.imagesDir()))
-		err << "lsm-build: WARNING: images folder '" << src.imagesDir() << "' not found: externally stored images cannot be loaded\n";
 	std::string frame_error;
 	{
 		// Decodes the images of the next frames while this one is processed; only of the frames the
 		// builder will process (the predicate sees the stereo observations in file order).
-		const auto& bp = mb.parameters();
 		PrefetchingSource ahead(src, 4, [&bp, used = 0](const mrpt::obs::CObservationStereoImages& st) mutable {
 			return bp.usesStereoLabel(st.sensorLabel) && bp.processesFrame(used++);
 		});
@@ -120,8 +195,12 @@ int runBuildApp(const BuildOptions& opt, std::ostream& out, std::ostream& err)
 							 cfg.getContent());
 	report.write(opt.out_dir, out);
 	if (mb.maxDisparityPx() > 0)
-		out << "lsm-build: stereo searched disparities up to " << mb.maxDisparityPx() << " px: nearest depth measured " << std::fixed << std::setprecision(2)
-			<< mb.nearestDepthM() << " m ([stereo_cs] num_disparities, min_depth_m)\n" << std::defaultfloat;
+	{
+		std::ostringstream depth;
+		depth << std::fixed << std::setprecision(2) << mb.nearestDepthM();
+		out << "lsm-build: stereo searched disparities up to " << std::lround(mb.maxDisparityPx()) << " px: nearest depth measured " << depth.str()
+			<< " m ([stereo_cs] num_disparities, min_depth_m)\n";
+	}
 	out << "lsm-build: " << mb.framesProcessed() << " frames processed; outputs in " << opt.out_dir
 		<< " (safety_map.png, labels.png, report.json, scene.3Dscene)\n";
 	if (!frame_error.empty())

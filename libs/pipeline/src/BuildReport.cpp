@@ -255,12 +255,25 @@ void BuildReport::addTiming(const MapBuilder& mb)
 
 void BuildReport::addGroundTruth(const MapBuilder& mb, const BuildOptions& opt)
 {
-	const SafetyMapData gt = readSafetyMap(opt.gt_dir);
+	SafetyMapData gt = readSafetyMap(opt.gt_dir);
 	const SafetyMapData& m = mb.safetyMap().data();
+	// A run that stops before the route's end (--frames A:B) is scored on the cells the truth has
+	// seen by its last frame: the rest of the route's cells would count as missed.
+	const int last = mb.lastFrame();
+	std::string scored_note;
+	if (last >= 0 && last < gt.frames - 1 && gt.first_frame.size() == gt.visible.size())
+	{
+		long cut = 0;
+		for (size_t i = 0; i < gt.visible.size(); ++i)
+			if (gt.visible[i] && (gt.first_frame[i] < 0 || gt.first_frame[i] > last)) gt.visible[i] = 0, ++cut;
+		j_["scored_until_frame"] = last;
+		scored_note = "scored: the cells the ground truth first sees by frame " + std::to_string(last) + " (" + std::to_string(cut) +
+				  " cells seen later left out)\n";
+	}
 	eval::CellReport rep;
 	rep.add({mb.parameters().method, opt.out_dir, opt.gt_dir, eval::evaluateCells(m, gt)});
 	j_["metrics"] = nlohmann::json::parse(rep.jsonText())["runs"][0];
-	table_ = rep.tableText();
+	table_ = rep.tableText() + scored_note;
 	j_["ramps"] = rampSlopes(m, gt);
 	j_["dropoffs"] = dropOffCoverage(m, gt, mb.framePoses(), mb.parameters().first_frame, opt.gt_dir, 0.15);
 	if (const auto* motion = mb.motionGrid()) j_["md_dropoffs"] = motionDropOffScore(*motion, opt.gt_dir, mb.framePoses());

@@ -94,11 +94,12 @@ MapBuilder::MapBuilder(const mrpt::config::CConfigFileBase& cfg) : impl_(std::ma
 		if (uses_ss_ && !w.ss) throwConfigError("stereo_ss", "method", "method " + p_.method + " needs [stereo_ss] method = ss");
 	}
 	last_jobs_.resize(impl_->workers.size());
-	if (uses_md_)
+	if (uses_md_ || cfg.sectionExists("motion"))
 	{
+		// Validated whenever present (a typo in [motion] is reported with -m cs too).
 		motion::MotionDropOffDetector::Parameters mp;
 		mp.loadFromConfigFile(cfg, "motion");
-		impl_->md = std::make_unique<motion::MotionDropOffDetector>(mp);
+		if (uses_md_) impl_->md = std::make_unique<motion::MotionDropOffDetector>(mp);
 	}
 	stereo::DisparityToPoints::Parameters dp;
 	dp.loadFromConfigFile(cfg, "stereo_points");
@@ -171,6 +172,7 @@ void MapBuilder::process(const mrpt::obs::CObservation::Ptr& obs)
 
 void MapBuilder::finish()
 {
+	pose_->endOfObservations();
 	flushPending(true);
 	if (frame_poses_.empty()) return;
 	if (since_safety_ > 0) runSafety(last_pose_, last_frame_);

@@ -35,7 +35,8 @@ struct PoseEstimator::Impl
 
 	/** @name Sources (PoseEstimatorSources.cpp) @{ */
 	/** Called for every observation after the seen-flags are updated: fallbacks and the error. */
-	void checkSources(double t);
+	/** The fallbacks once observations span source_wait_s, or at the end of the observations. */
+	void checkSources(double t, bool end_of_observations = false);
 	void warn(const std::string& msg);
 	void useFile(const std::string& why);
 	/** @} */

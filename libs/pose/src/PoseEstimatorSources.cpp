@@ -1,5 +1,6 @@
 // PoseEstimator: source fallbacks (issue 3 §9) and queries.
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 #include "PoseEstimatorImpl.h"
@@ -9,6 +10,13 @@ namespace lsm::pose
 {
 namespace
 {
+std::string formatNumber(double v)
+{
+	std::ostringstream o;
+	o << v;	 // 2 s, not 2.000000 s
+	return o.str();
+}
+
 std::string labelText(const std::string& label) { return label.empty() ? "any label" : "label '" + label + "'"; }
 
 std::string noLaserText(const PoseEstimator::Parameters& p)
@@ -40,15 +48,16 @@ void PoseEstimator::Impl::useFile(const std::string& why)
 	stock.reset();
 }
 
-void PoseEstimator::Impl::checkSources(double t)
+void PoseEstimator::Impl::checkSources(double t, bool end_of_observations)
 {
 	if (mode == PoseMode::FILE || effective == PoseMode::FILE) return;
-	const bool waited = t - *t_first >= p.source_wait_s;
+	// A run shorter than source_wait_s decides at its end: it has seen every source it will.
+	const bool waited = end_of_observations || (t_first && t - *t_first >= p.source_wait_s);
 	const bool needsOdometry = mode == PoseMode::ODOMETRY;
 	const bool haveSource = seen_odometry || (!needsOdometry && seen_laser);
 	if (!haveSource && waited)
 	{
-		const std::string msg = noSourceText(p) + " in the first " + std::to_string(p.source_wait_s) + " s of observations";
+		const std::string msg = noSourceText(p) + (end_of_observations ? std::string(" in any observation") : " in the first " + formatNumber(p.source_wait_s) + " s of observations");
 		if (p.trajectory_file.empty()) throw std::runtime_error(msg + "; give [pose] trajectory_file (or mode = file)");
 		useFile(msg);
 		return;
@@ -62,6 +71,8 @@ void PoseEstimator::Impl::checkSources(double t)
 	}
 	if (seen_laser && effective == PoseMode::ODOMETRY) effective = mode;  // scans appeared: ICP resumes
 }
+
+void PoseEstimator::endOfObservations() { impl_->checkSources(impl_->t_last.value_or(impl_->t_first.value_or(0.0)), true); }
 
 PoseMode PoseEstimator::resolveSources(const Parameters& p, bool has_laser, bool has_odometry, std::string* warning)
 {

@@ -21,9 +21,19 @@ int exitStatusAfterParse(CmdLine& cmd, int argc, char** argv, std::ostream& err)
 		if (!std::strcmp(a, "--")) break;
 		if (!std::strcmp(a, "-h") || !std::strcmp(a, "--help") || !std::strcmp(a, "--version")) return 0;
 	}
+	// TCLAP stops at the first bad argument, so arguments after it are not "set" either: only those
+	// absent from the command line are missing.
+	auto given = [&](const std::string& flag, const std::string& name) {
+		for (int i = 1; i < argc; ++i)
+		{
+			const std::string a = argv[i];
+			if ((!flag.empty() && a == "-" + flag) || a == "--" + name || a.rfind("--" + name + "=", 0) == 0) return true;
+		}
+		return false;
+	};
 	std::string missing;
 	for (const auto* arg : cmd.getArgList())
-		if (arg->isRequired() && !arg->isSet()) missing += (missing.empty() ? "--" : ", --") + arg->getName();
+		if (arg->isRequired() && !arg->isSet() && !given(arg->getFlag(), arg->getName())) missing += (missing.empty() ? "--" : ", --") + arg->getName();
 	if (!missing.empty()) err << "missing required argument(s): " << missing << "\n";
 	return 1;
 }

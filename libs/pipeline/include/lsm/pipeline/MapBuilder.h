@@ -151,6 +151,8 @@ class MapBuilder
 	int stereoFramesSeen() const { return stereo_seen_; }
 	int framesProcessed() const { return static_cast<int>(frame_poses_.size()); }
 	int framesWithoutPose() const { return frames_no_pose_; }
+	/** Stereo frame index of the last processed frame (-1 before the first). */
+	int lastFrame() const { return last_frame_; }
 	/** Mean share of left pixels with a valid disparity, and mean 3D points per frame. */
 	double meanValidDisparity() const { return frame_poses_.empty() ? 0 : sum_valid_ / frame_poses_.size(); }
 	double meanPointsPerFrame() const { return frame_poses_.empty() ? 0 : sum_points_ / frame_poses_.size(); }

@@ -161,6 +161,11 @@ class PoseEstimator : public mrpt::system::COutputLogger
 	const Parameters& parameters() const;
 	/** @} */
 
+	/** No more observations will come: the source fallbacks (an error, or trajectory_file) are
+	 * decided now if the observations spanned less than source_wait_s (a short run without laser
+	 * and odometry would otherwise end with no pose and no word). Throws like process(). */
+	void endOfObservations();
+
 	/** The mode to run given which sources a run has (offline, after scanning the rawlog; live,
 	 * from the sensor list). icp modes without laser -> ODOMETRY and `warning` is set; without laser
 	 * and odometry -> FILE if trajectory_file is set (warning), else throws std::runtime_error. */
