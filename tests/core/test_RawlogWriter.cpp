@@ -10,6 +10,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <opencv2/core.hpp>
 
 #include "TempDirTest.h"
@@ -207,6 +208,36 @@ TEST_F(RawlogRoundTrip, UnclosedWriterLeavesNoRawlog)
 	}
 	EXPECT_FALSE(std::filesystem::exists(file));
 	EXPECT_FALSE(std::filesystem::exists(file + ".part"));
+}
+
+TEST_F(RawlogRoundTrip, RewritingARawlogRemovesTheImagesOfTheEarlierOne)
+{
+	// 5 stereo frames, then 3 under the same name: frames 3 and 4's images (4 files) were left
+	// beside the new rawlog. Files that are not images stay.
+	const std::string file = path("seq.rawlog");
+	const cv::Mat img = pattern(8, 8, 1);
+	auto writeFrames = [&](int n) {
+		RawlogWriter w(file);
+		for (int i = 0; i < n; ++i)
+		{
+			auto st = CObservationStereoImages::Create();
+			const std::string b = "STEREO_" + std::to_string(i);
+			RawlogWriter::saveExternalImage(img, w.imagesDir(), b + "_left.png", 0, st->imageLeft);
+			RawlogWriter::saveExternalImage(img, w.imagesDir(), b + "_right.png", 0, st->imageRight);
+			st->hasImageRight = true;
+			w.write(*st);
+		}
+		w.close();
+		return w.staleImagesRemoved();
+	};
+	EXPECT_EQ(writeFrames(5), 0u);
+	const std::string dir = RawlogWriter::imagesDirFor(file);
+	writeText("seq_Images/notes.txt", "kept");
+	EXPECT_EQ(writeFrames(3), 4u);
+	std::set<std::string> left;
+	for (const auto& e : std::filesystem::directory_iterator(dir)) left.insert(e.path().filename().string());
+	EXPECT_EQ(left, (std::set<std::string>{"STEREO_0_left.png", "STEREO_0_right.png", "STEREO_1_left.png", "STEREO_1_right.png", "STEREO_2_left.png",
+										   "STEREO_2_right.png", "notes.txt"}));
 }
 
 TEST_F(RawlogRoundTrip, UncreatableFolderNamesThePath)

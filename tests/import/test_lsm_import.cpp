@@ -96,6 +96,31 @@ TEST_F(LsmImport, KittiFoldersWithTimesAndPoses)
 	EXPECT_FALSE(fs::exists(o.out + ".part"));
 }
 
+TEST_F(LsmImport, ImportingAgainOverAnEarlierImportLeavesNothingOfIt)
+{
+	// First 3 pairs with poses, then 2 pairs without, into the same rawlog: the first run's
+	// seq.tum (3 poses) and pair 2's images were left beside the new rawlog, and a later build
+	// with [pose] mode = file would have used the wrong trajectory.
+	writePairs(dir_ / "data", 3, 32, 16);
+	auto o = options(writeText("calib.txt", kKittiCalib));
+	o.poses = writeText("poses.txt", "1 0 0 0 0 1 0 0 0 0 1 0\n1 0 0 0 0 1 0 0 0 0 1 1\n1 0 0 0 0 1 0 0 0 0 1 2\n");
+	std::ostringstream log;
+	ASSERT_EQ(runImportApp(o, log), 0);
+	ASSERT_TRUE(fs::exists(path("out/seq.tum")));
+	const auto images = fs::path(RawlogWriter::imagesDirFor(o.out));
+	const auto count = [&] { return std::distance(fs::directory_iterator(images), fs::directory_iterator()); };
+	ASSERT_EQ(count(), 6);
+	fs::remove_all(dir_ / "data");
+	writePairs(dir_ / "data", 2, 32, 16);
+	o.poses.clear();
+	std::ostringstream log2;
+	ASSERT_EQ(runImportApp(o, log2), 0);
+	EXPECT_FALSE(fs::exists(path("out/seq.tum"))) << log2.str();
+	EXPECT_EQ(count(), 4);
+	EXPECT_EQ(readStereo(o.out).size(), 2u);
+	EXPECT_NE(log2.str().find("removed"), std::string::npos) << log2.str();
+}
+
 TEST_F(LsmImport, MiddleburySinglePairKeepsDoffs)
 {
 	fs::create_directories(dir_ / "mb");

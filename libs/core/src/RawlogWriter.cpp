@@ -2,9 +2,13 @@
 
 #include <mrpt/img/CImage.h>
 #include <mrpt/io/CFileGZOutputStream.h>
+#include <mrpt/obs/CObservationImage.h>
+#include <mrpt/obs/CObservationStereoImages.h>
 #include <mrpt/serialization/CArchive.h>
 
+#include <cctype>
 #include <filesystem>
+#include <set>
 #include <opencv2/imgcodecs.hpp>
 #include <stdexcept>
 
@@ -17,7 +21,23 @@ namespace lsm
 struct RawlogWriter::Impl
 {
 	mrpt::io::CFileGZOutputStream out;
+	std::set<std::string> images;  //!< external image files the written observations refer to
 };
+
+namespace
+{
+void addExternal(const mrpt::img::CImage& im, std::set<std::string>& files)
+{
+	if (im.isExternallyStored()) files.insert(fs::path(im.getExternalStorageFile()).filename().string());
+}
+
+bool isImageFile(const fs::path& p)
+{
+	std::string e = p.extension().string();
+	for (auto& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+	return e == ".png" || e == ".jpg" || e == ".jpeg" || e == ".pgm" || e == ".ppm" || e == ".bmp" || e == ".tif" || e == ".tiff";
+}
+}  // namespace
 
 std::string RawlogWriter::imagesDirFor(const std::string& rawlog_path)
 {
@@ -67,6 +87,14 @@ void RawlogWriter::write(const mrpt::serialization::CSerializable& obj)
 	auto arch = mrpt::serialization::archiveFrom(impl_->out);
 	arch << obj;
 	++count_;
+	if (const auto* st = dynamic_cast<const mrpt::obs::CObservationStereoImages*>(&obj))
+	{
+		addExternal(st->imageLeft, impl_->images);
+		if (st->hasImageRight) addExternal(st->imageRight, impl_->images);
+		if (st->hasImageDisparity) addExternal(st->imageDisparity, impl_->images);
+	}
+	else if (const auto* im = dynamic_cast<const mrpt::obs::CObservationImage*>(&obj))
+		addExternal(im->image, impl_->images);
 }
 
 void RawlogWriter::close()
@@ -75,5 +103,9 @@ void RawlogWriter::close()
 	std::error_code ec;
 	fs::rename(tmp_path_, path_, ec);
 	if (ec) throw std::runtime_error("cannot rename '" + tmp_path_ + "' to '" + path_ + "': " + ec.message());
+	// A rawlog written over an earlier one (fewer frames, other names) leaves its images behind.
+	for (const auto& e : fs::directory_iterator(images_dir_, ec))
+		if (e.is_regular_file(ec) && isImageFile(e.path()) && !impl_->images.count(e.path().filename().string()))
+			if (fs::remove(e.path(), ec)) ++stale_removed_;
 }
 }  // namespace lsm

@@ -254,9 +254,17 @@ int runImportApp(const ImportOptions& opt, std::ostream& out)
 	}
 	writer.close();
 	out << "lsm-import: wrote " << opt.out << " (" << pairs.size() << " CObservationStereoImages, images in " << writer.imagesDir() << ")\n";
+	if (writer.staleImagesRemoved() > 0)
+		out << "lsm-import: removed " << writer.staleImagesRemoved() << " images of an earlier rawlog from " << writer.imagesDir() << "\n";
+	const std::string tum = (fs::path(opt.out).parent_path() / (fs::path(opt.out).stem().string() + ".tum")).string();
+	if (poses.empty() && fs::exists(tum))
+	{
+		// An earlier import's trajectory beside the new rawlog would be taken for its poses.
+		fs::remove(tum);
+		out << "lsm-import: removed " << tum << " (an earlier import's poses; this one has no --poses)\n";
+	}
 	if (!poses.empty())
 	{
-		const std::string tum = (fs::path(opt.out).parent_path() / (fs::path(opt.out).stem().string() + ".tum")).string();
 		writeTum(tum, poses);
 		out << "lsm-import: wrote " << tum << " (" << poses.size() << " poses T_map_robot; lsm-build: [pose] mode = file, trajectory_file = " << tum << ")\n";
 	}

@@ -43,15 +43,18 @@ class RawlogWriter
 								  mrpt::img::CImage& out);
 
 	void write(const mrpt::serialization::CSerializable& obj);
-	/** Flushes and renames to the final name. */
+	/** Flushes and renames to the final name. Image files of the images folder that no written
+	 * observation refers to (left by an earlier rawlog of the same name) are removed. */
 	void close();
 	size_t objectsWritten() const { return count_; }
+	/** Image files close() removed from the images folder. */
+	size_t staleImagesRemoved() const { return stale_removed_; }
 
    private:
 	struct Impl;
 	std::unique_ptr<Impl> impl_;
 	std::string path_, tmp_path_, images_dir_;
-	size_t count_ = 0;
+	size_t count_ = 0, stale_removed_ = 0;
 };
 
 }  // namespace lsm
