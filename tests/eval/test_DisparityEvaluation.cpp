@@ -129,6 +129,16 @@ TEST(DisparityEvaluation, SceneConfigSetsTheScenesRangeAndOverrides)
 	EXPECT_EQ(cfg->read_int("other", "y", 0), 2);
 	EXPECT_FALSE(cfg->keyExists("other", "num_disparities"));
 	EXPECT_EQ(DisparityEvaluation::sceneConfig(ini, "ss", 0)->read_int("ss", "num_disparities", 0), 64);
+	// A misspelt section is an error (it used to be written and never read).
+	try
+	{
+		DisparityEvaluation::sceneConfig(ini, "ss", 0, {{"cz/x", "7"}});
+		FAIL() << "unknown section accepted";
+	}
+	catch (const std::runtime_error& e)
+	{
+		EXPECT_NE(std::string(e.what()).find("no section [cz]"), std::string::npos) << e.what();
+	}
 }
 
 class DisparityFiles : public test::TempDirTest

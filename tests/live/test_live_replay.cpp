@@ -110,6 +110,16 @@ TEST(LiveConfig, ShippedIniFilesLoad)
 		EXPECT_GE(runner.sensorSections().size(), 2u) << f;
 	}
 	EXPECT_THROW(LiveRunner(replayIni(), {{"live", "save_every", "1"}}), lsm::ConfigError);
+	// --set into a section neither file has (a typo of CAMERA): an error naming it.
+	try
+	{
+		LiveRunner(replayIni(), {{"CAMRA", "rawlog_file", "x.rawlog"}});
+		FAIL() << "unknown section accepted";
+	}
+	catch (const std::runtime_error& e)
+	{
+		EXPECT_TRUE(contains(e.what(), "no section [CAMRA]")) << e.what();
+	}
 	try
 	{
 		LiveRunner(replayIni(), {{"LIDAR", "driver", "CNoSuchSensor"}});

@@ -244,6 +244,19 @@ TEST_F(LsmBuildInputErrors, TruncatedRawlogIsProcessedAndReported)
 	std::cout << "[ truncated ] " << frames << " of " << all << " stereo frames readable, " << j["frames_processed"] << " processed\n";
 }
 
+TEST_F(LsmBuildInputErrors, RawlogTruncatedBeforeItsFirstStereoFrameSaysSo)
+{
+	// 600 bytes: a few laser/odometry objects, then the cut inside the first stereo observation.
+	const std::string raw = path("cut0/cut0.rawlog");
+	fs::create_directories(path("cut0"));
+	copyPrefix(rawlog(), raw, 600);
+	ASSERT_TRUE(stereoTimes(raw).empty());
+	const auto r = build("", raw);
+	EXPECT_EQ(r.exit_code, 1) << r.all();
+	expectNamed(r, {"lsm-build: error:", raw, "ends before its first stereo observation", "truncated"});
+	EXPECT_FALSE(fs::exists(path("out")));
+}
+
 /** Configuration, file and option errors: a tiny hand-made rawlog (no simulation needed). */
 class LsmBuildConfigErrors : public lsm::test::TempDirTest
 {
@@ -385,6 +398,14 @@ TEST_F(LsmBuildConfigErrors, BadFramesOptionNamesTheFlag)
 	EXPECT_EQ(r.exit_code, 1) << r.all();
 	expectNamed(r, {"lsm-build: error:", "--frames", "10:5"});
 	EXPECT_FALSE(fs::exists(path("out/report.json")));
+}
+
+TEST_F(LsmBuildConfigErrors, BadMethodFlagNamesTheFlag)
+{
+	const auto r = run("-q -r '" + raw_ + "' -o '" + path("out") + "' -m foo");
+	EXPECT_EQ(r.exit_code, 1) << r.all();
+	expectNamed(r, {"lsm-build: error:", "--method 'foo'", "cs+md"});
+	EXPECT_FALSE(fs::exists(path("out")));
 }
 
 TEST_F(LsmBuildConfigErrors, MissingRequiredFlags)

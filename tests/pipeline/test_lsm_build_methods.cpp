@@ -101,7 +101,7 @@ TEST_F(LsmBuildMethods, MethodFlagOverridesTheConfigAndUnknownMethodsAreErrors)
 	EXPECT_TRUE(contains(r.all(), "stereo_ss")) << r.all();
 	const auto r2 = runBuild("-q -r '" + rawlog() + "' -c '" + shippedConfig() + "' -o '" + path("b") + "' --method xyz", path("run_b"));
 	EXPECT_NE(r2.exit_code, 0);
-	EXPECT_TRUE(contains(r2.all(), "[build]") && contains(r2.all(), "method")) << r2.all();
+	EXPECT_TRUE(contains(r2.all(), "--method 'xyz'") && contains(r2.all(), "not one of")) << r2.all();  // the flag is named, not the config
 	EXPECT_FALSE(fs::exists(fs::path(path("b")) / "labels.png"));
 }
 

@@ -133,7 +133,14 @@ std::unique_ptr<mrpt::config::CConfigFileMemory> DisparityEvaluation::sceneConfi
 	{
 		const size_t slash = k.find('/');
 		if (slash == std::string::npos) out->write(section, k, v);
-		else out->write(k.substr(0, slash), k.substr(slash + 1), v);
+		else
+		{
+			// A misspelt section would be written and never read.
+			const std::string sec = k.substr(0, slash);
+			if (std::find(sections.begin(), sections.end(), sec) == sections.end())
+				throw std::runtime_error("--set '" + k + "=" + v + "': the configuration has no section [" + sec + "]");
+			out->write(sec, k.substr(slash + 1), v);
+		}
 	}
 	return out;
 }

@@ -3,6 +3,7 @@
 #include <mrpt/hwdrivers/CGenericSensor.h>
 #include <mrpt/system/os.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -66,7 +67,16 @@ mrpt::config::CConfigFileMemory mergeConfig(const std::string& ini_path, const s
 		live.getAllKeys(sec, keys);
 		for (const auto& k : keys) cfg.write(sec, k, live.read_string(sec, k, ""));
 	}
-	for (const auto& o : overrides) cfg.write(o[0], o[1], o[2]);
+	std::vector<std::string> known;
+	cfg.getAllSections(known);
+	for (const auto& o : overrides)
+	{
+		// A misspelt section would be written and never read.
+		if (std::find(known.begin(), known.end(), o[0]) == known.end())
+			throw std::runtime_error("--set " + o[0] + "." + o[1] + "=" + o[2] + ": no section [" + o[0] + "] in '" + ini_path + "'" +
+									 (pipeline_path.empty() ? std::string() : " or its pipeline_config '" + pipeline_path + "'"));
+		cfg.write(o[0], o[1], o[2]);
+	}
 	return mrpt::config::CConfigFileMemory(cfg.getContent());  // re-parse: trims MRPT's padded keys
 }
 }  // namespace

@@ -4,12 +4,23 @@
 #include <iomanip>
 #include <map>
 #include <ostream>
+#include <sstream>
 
 #include "LiveRunnerImpl.h"
 #include "lsm/core/FileUtils.h"
 
 namespace lsm::live
 {
+namespace
+{
+std::string formatSeconds(double s)
+{
+	std::ostringstream o;
+	o << s;	 // 10, not 10.000000
+	return o.str();
+}
+}  // namespace
+
 namespace
 {
 double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
@@ -92,7 +103,7 @@ LiveStats LiveRunner::run(const std::atomic<bool>& stop, double duration_s)
 	});
 	impl_->stop_sensors = false;
 	for (size_t i = 0; i < impl_->sensors.size(); ++i) impl_->sensors[i]->thread = std::thread([this, i] { impl_->grab(i); });
-	if (out_) *out_ << "lsm-live: " << impl_->sensors.size() << " sensors started" << (out_dir_.empty() ? "" : "; outputs every " + std::to_string(p_.save_every_s) + " s into " + out_dir_) << std::endl;
+	if (out_) *out_ << "lsm-live: " << impl_->sensors.size() << " sensors started" << (out_dir_.empty() ? "" : "; outputs every " + formatSeconds(p_.save_every_s) + " s into " + out_dir_) << std::endl;
 
 	auto last_save = Clock::now(), last_status = Clock::now();
 	auto pull = [&] {
@@ -150,7 +161,7 @@ LiveStats LiveRunner::run(const std::atomic<bool>& stop, double duration_s)
 		if (p_.status_every_s > 0 && out_ && secondsSince(last_status) >= p_.status_every_s)
 		{
 			*out_ << "  " << std::fixed << std::setprecision(1) << secondsSince(wall0) << " s: " << mb_->framesProcessed() << " frames processed, "
-				  << st.stereo_skipped << " skipped, " << mb_->framesProcessed() / std::max(secondsSince(wall0), 1e-9) << " frames/s" << std::defaultfloat << std::endl;
+				  << st.stereo_skipped << " skipped, " << mb_->framesProcessed() / std::max(secondsSince(wall0), 1e-9) << " frames/s" << std::defaultfloat << std::setprecision(6) << std::endl;
 			last_status = Clock::now();
 		}
 		if (ended && !got) break;
@@ -173,7 +184,7 @@ LiveStats LiveRunner::run(const std::atomic<bool>& stop, double duration_s)
 	if (rec) rec->close();
 	if (out_)
 	{
-		*out_ << "lsm-live: " << st.wall_s << " s, " << st.stereo_received << " stereo frames received, " << st.frames_processed << " processed, "
+		*out_ << "lsm-live: " << std::fixed << std::setprecision(1) << st.wall_s << std::defaultfloat << std::setprecision(6) << " s, " << st.stereo_received << " stereo frames received, " << st.frames_processed << " processed, "
 			  << st.stereo_skipped << " skipped (the pipeline was busy)\n";
 		for (const auto& s : st.sensors)
 			*out_ << "  sensor [" << s.section << "] " << s.driver << ": " << s.received << " observations" << (s.stalls ? ", went silent " + std::to_string(s.stalls) + "x" : "")

@@ -60,6 +60,7 @@ struct StereoCount
 	int frames = 0;
 	bool external_images = false;
 	bool laser = false, odometry = false;  //!< the pose sources [pose] would use
+	std::string truncation;	 //!< why the rawlog ended early ("" = it did not)
 };
 
 StereoCount countStereo(const std::string& rawlog, const pose::PoseEstimator::Parameters& pp)
@@ -77,6 +78,7 @@ StereoCount countStereo(const std::string& rawlog, const pose::PoseEstimator::Pa
 			c.laser |= ours(pp.laser_label, o->sensorLabel);
 		else if (std::dynamic_pointer_cast<mrpt::obs::CObservationOdometry>(o))
 			c.odometry |= ours(pp.odometry_label, o->sensorLabel);
+	if (src.truncated()) c.truncation = src.problem();
 	return c;
 }
 
@@ -121,7 +123,13 @@ mrpt::config::CConfigFileMemory loadConfig(const BuildOptions& opt)
 		cfg.write("build", "first_frame", a);
 		cfg.write("build", "last_frame", b);
 	}
-	if (!opt.method.empty()) cfg.write("build", "method", opt.method);
+	if (!opt.method.empty())
+	{
+		static const std::vector<std::string> methods = {"cs", "ss", "md", "cs+md", "ss+md"};
+		if (std::find(methods.begin(), methods.end(), opt.method) == methods.end())
+			throw std::invalid_argument("--method '" + opt.method + "': not one of cs, ss, md, cs+md, ss+md");
+		cfg.write("build", "method", opt.method);
+	}
 	return mrpt::config::CConfigFileMemory(cfg.getContent());  // re-parse: trims MRPT's padded keys
 }
 }  // namespace
@@ -134,6 +142,8 @@ int runBuildApp(const BuildOptions& opt, std::ostream& out, std::ostream& err)
 	MapBuilder mb(cfg);
 	const StereoCount count = countStereo(opt.rawlog, mb.poseEstimator().parameters());
 	const int total = count.frames;
+	if (total == 0 && !count.truncation.empty())
+		throw std::runtime_error("rawlog '" + opt.rawlog + "' ends before its first stereo observation (" + count.truncation + ")");
 	if (total == 0) throw std::runtime_error("rawlog '" + opt.rawlog + "' has no stereo observations (CObservationStereoImages)");
 	// Without laser and odometry, the error (or the trajectory_file fallback) now, not after the run.
 	pose::PoseEstimator::resolveSources(mb.poseEstimator().parameters(), count.laser, count.odometry);
