@@ -1,6 +1,7 @@
 // lsm-live: sensors through MRPT hwdrivers ([SENSOR] sections as in rawlog-grabber) -> safety map in real time.
 #include <mrpt/3rdparty/tclap/CmdLine.h>
 
+#include <cstdlib>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -40,7 +41,14 @@ int main(int argc, char** argv)
 			opt.overrides.push_back({s.substr(0, dot), s.substr(dot + 1, eq - dot - 1), s.substr(eq + 1)});
 		}
 		std::unique_ptr<lsm::live::LiveView> view;
-		if (!headless.getValue()) view = std::make_unique<lsm::live::LiveView>();
+		bool show = !headless.getValue();
+		if (show && !std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY"))
+		{
+			// wxWidgets would print GTK errors and wait seconds for a display that is not there.
+			std::cout << "lsm-live: no DISPLAY: running headless (--headless says so explicitly)" << std::endl;
+			show = false;
+		}
+		if (show) view = std::make_unique<lsm::live::LiveView>();
 		lsm::live::LiveRunner::FrameView cb;
 		if (view) cb = [&](const auto& mb, const auto& obs, const auto& pose) { view->update(mb, obs, pose); };
 		return lsm::live::runLiveApp(opt, std::cout, std::cerr, cb);

@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 #include <mrpt/config/CConfigFileMemory.h>
 
+#include <filesystem>
 #include <string>
 
+#include "lsm/core/FileUtils.h"
 #include "lsm/core/Params.h"
 
 namespace lsm
@@ -67,6 +69,25 @@ TEST(Params, RequireKnownKeysNamesTheUnknownKey)
 	EXPECT_TRUE(contains(msg, "[laser]")) << msg;
 	EXPECT_TRUE(contains(msg, "max_rnage_m")) << msg;
 	EXPECT_EQ(configErrorOf([&] { requireKnownKeys(cfg, "laser", {"rate_hz", "max_rnage_m"}); }), "");
+}
+
+TEST(Params, DuplicateKeysInOneSectionAreNamedWithBothLines)
+{
+	// The same key in two sections, comments and spacing variants are fine.
+	EXPECT_NO_THROW(requireNoDuplicateKeys("[a]\nx = 1\n# x = 2\n[b]\nx = 3\n; x = 4\n", "f.ini"));
+	const std::string text = "[a]\nx = 1\ny=2\n[b]\nz = 0\n[a]\n  x   = 5 ; comment\n";
+	try
+	{
+		requireNoDuplicateKeys(text, "f.ini");
+		FAIL() << "duplicate accepted";
+	}
+	catch (const ConfigError& e)
+	{
+		EXPECT_NE(std::string(e.what()).find("config 'f.ini': [a] x is set twice (lines 2 and 7)"), std::string::npos) << e.what();
+	}
+	// Every shipped configuration is free of them.
+	for (const auto& e : std::filesystem::directory_iterator(std::string(LSM_SOURCE_DIR) + "/config"))
+		if (e.path().extension() == ".ini") EXPECT_NO_THROW(requireNoDuplicateKeys(readTextFile(e.path().string()), e.path().string())) << e.path();
 }
 
 TEST(Params, RangeChecksNameTheKey)

@@ -3,6 +3,7 @@
 #include <mrpt/config/CConfigFileBase.h>
 
 #include <algorithm>
+#include <map>
 #include <sstream>
 
 namespace lsm
@@ -29,6 +30,34 @@ void requirePositive(const std::string& section, const std::string& key, double 
 		std::ostringstream s;
 		s << "value " << value << " must be > 0";
 		throwConfigError(section, key, s.str());
+	}
+}
+
+void requireNoDuplicateKeys(const std::string& ini_text, const std::string& file)
+{
+	auto trim = [](std::string s) {
+		const auto b = s.find_first_not_of(" \t\r"), e = s.find_last_not_of(" \t\r");
+		return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
+	};
+	std::map<std::pair<std::string, std::string>, int> seen;  // (section, key) -> line
+	std::istringstream in(ini_text);
+	std::string line, section;
+	for (int n = 1; std::getline(in, line); ++n)
+	{
+		const std::string t = trim(line.substr(0, line.find_first_of(";#")));
+		if (t.empty()) continue;
+		if (t.front() == '[' && t.back() == ']')
+		{
+			section = trim(t.substr(1, t.size() - 2));
+			continue;
+		}
+		const auto eq = t.find('=');
+		if (eq == std::string::npos) continue;
+		const std::string key = trim(t.substr(0, eq));
+		const auto [it, fresh] = seen.emplace(std::make_pair(section, key), n);
+		if (!fresh)
+			throw ConfigError("config '" + file + "': [" + section + "] " + key + " is set twice (lines " + std::to_string(it->second) + " and " +
+							  std::to_string(n) + "); MRPT would keep the last one");
 	}
 }
 

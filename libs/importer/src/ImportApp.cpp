@@ -178,7 +178,9 @@ mrpt::config::CConfigFileMemory loadConfig(const ImportOptions& opt)
 	if (!opt.config.empty())
 	{
 		if (!fs::exists(opt.config)) throw std::runtime_error("config file '" + opt.config + "' does not exist");
-		cfg.setContent(readTextFile(opt.config));
+		const std::string text = readTextFile(opt.config);
+		requireNoDuplicateKeys(text, opt.config);
+		cfg.setContent(text);
 	}
 	for (const auto& [k, v] : opt.overrides) cfg.write("import", k, v);
 	return mrpt::config::CConfigFileMemory(cfg.getContent());  // re-parse: trims MRPT's padded keys

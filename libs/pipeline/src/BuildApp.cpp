@@ -17,6 +17,7 @@
 
 #include "BuildReport.h"
 #include "lsm/core/FileUtils.h"
+#include "lsm/core/Params.h"
 #include "lsm/core/RawlogWriter.h"
 #include "lsm/pipeline/MapBuilder.h"
 #include "lsm/pipeline/PrefetchingSource.h"
@@ -114,7 +115,9 @@ void checkSections(const mrpt::config::CConfigFileBase& cfg, const std::string& 
 mrpt::config::CConfigFileMemory loadConfig(const BuildOptions& opt)
 {
 	if (!fs::exists(opt.config)) throw std::runtime_error("config file '" + opt.config + "' does not exist");
-	mrpt::config::CConfigFileMemory cfg(readTextFile(opt.config));
+	const std::string text = readTextFile(opt.config);
+	requireNoDuplicateKeys(text, opt.config);
+	mrpt::config::CConfigFileMemory cfg(text);
 	checkSections(cfg, opt.config);
 	if (!opt.frames.empty())
 	{

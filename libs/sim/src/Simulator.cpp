@@ -1,6 +1,5 @@
 #include "lsm/sim/Simulator.h"
 
-#include <mrpt/config/CConfigFile.h>
 #include <mrpt/config/CConfigFileMemory.h>
 #include <mrpt/obs/CObservationStereoImages.h>
 #include <mrpt/poses/CPose3DQuat.h>
@@ -13,6 +12,7 @@
 #include <ostream>
 
 #include "lsm/core/FileUtils.h"
+#include "lsm/core/Params.h"
 #include "lsm/core/RawlogWriter.h"
 #include "lsm/core/Trajectory.h"
 #include "lsm/sim/GroundTruth.h"
@@ -29,7 +29,9 @@ namespace lsm::sim
 SimParameters loadSimParameters(const std::string& ini_file)
 {
 	if (!fs::exists(ini_file)) throw std::runtime_error("parameter file '" + ini_file + "' does not exist");
-	mrpt::config::CConfigFile cfg(ini_file);
+	const std::string text = readTextFile(ini_file);
+	requireNoDuplicateKeys(text, ini_file);
+	mrpt::config::CConfigFileMemory cfg(text);
 	SimParameters p;
 	try
 	{

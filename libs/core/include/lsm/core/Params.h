@@ -30,6 +30,10 @@ void requirePositive(const std::string& section, const std::string& key, double 
 
 /** Throws naming the first key of `section` in `cfg` that is not in `known` (typos in .ini files). */
 void requireKnownKeys(const mrpt::config::CConfigFileBase& cfg, const std::string& section, const std::vector<std::string>& known);
+/** Throws ConfigError naming `file`, the section, the key and both line numbers when the .ini text
+ * sets a key twice in one section: MRPT keeps the last one silently, so an edit near the top of a
+ * long file would have no effect. */
+void requireNoDuplicateKeys(const std::string& ini_text, const std::string& file);
 
 }  // namespace lsm
 
