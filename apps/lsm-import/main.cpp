@@ -13,13 +13,13 @@ int main(int argc, char** argv)
 {
 	try
 	{
-		TCLAP::CmdLine cmd("lsm-import: rectified stereo image pairs + calibration -> MRPT rawlog (CObservationStereoImages, images in <name>_Images/)", ' ', "0.1");
+		TCLAP::CmdLine cmd("lsm-import: rectified stereo image pairs + calibration -> MRPT rawlog (CObservationStereoImages, images in <name>_Images/)", ' ', LSM_VERSION);
 		TCLAP::ValueArg<std::string> left("l", "left", "folder of left images (or one left image)", true, "", "PATH", cmd);
 		TCLAP::ValueArg<std::string> right("r", "right", "folder of right images, same file names (or one right image)", true, "", "PATH", cmd);
 		TCLAP::ValueArg<std::string> calib("k", "calib", "calibration: KITTI calib_cam_to_cam.txt / calib.txt, Middlebury calib.txt, or the left camera_info YAML", true, "", "FILE", cmd);
 		TCLAP::ValueArg<std::string> calibR("", "calib-right", "the right camera_info YAML (ROS/OpenCV format)", false, "", "FILE", cmd);
 		TCLAP::ValueArg<std::string> out("o", "out", "rawlog to write (.rawlog)", true, "", "FILE", cmd);
-		TCLAP::ValueArg<std::string> config("c", "config", "configuration with an [import] section", false, LSM_DEFAULT_IMPORT_INI, "FILE", cmd);
+		TCLAP::ValueArg<std::string> config("c", "config", "configuration with an [import] section (default: config/import.ini of the source tree)", false, LSM_DEFAULT_IMPORT_INI, "FILE", cmd);
 		TCLAP::ValueArg<std::string> times("t", "times", "timestamps file, one time [s] per pair (KITTI times.txt)", false, "", "FILE", cmd);
 		TCLAP::ValueArg<std::string> poses("p", "poses", "pose file (TUM or KITTI poses) -> <out stem>.tum beside the rawlog", false, "", "FILE", cmd);
 		std::vector<std::pair<std::string, std::unique_ptr<TCLAP::ValueArg<std::string>>>> keys;  // [import] key, flag

@@ -19,7 +19,7 @@ int main(int argc, char** argv)
 	{
 		lsm::registerAllClasses();
 		lsm::registerAllClasses_lsm_live();
-		TCLAP::CmdLine cmd("lsm-live: live local safety map from stereo + laser + odometry through MRPT hardware drivers (Ctrl+C stops and saves)", ' ', "0.1");
+		TCLAP::CmdLine cmd("lsm-live: live local safety map from stereo + laser + odometry through MRPT hardware drivers (Ctrl+C stops and saves)", ' ', LSM_VERSION);
 		TCLAP::ValueArg<std::string> config("c", "config", "live configuration: [SENSOR] sections + [live] (e.g. config/live-stereo-laser.ini)", true, "", "FILE", cmd);
 		TCLAP::ValueArg<std::string> out("o", "out", "output folder (the map files of lsm-build, written every [live] save_every_s and at the end)", true, "", "DIR", cmd);
 		TCLAP::ValueArg<std::string> record("", "record", "also record every received observation to this rawlog", false, "", "FILE", cmd);
