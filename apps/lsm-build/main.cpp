@@ -22,7 +22,7 @@ int main(int argc, char** argv)
 		TCLAP::ValueArg<std::string> method("m", "method", "method (overrides [build] method): cs | ss | md | cs+md | ss+md", false, "", "NAME", cmd);
 		TCLAP::SwitchArg overlays("", "overlays", "write per-frame label overlays into <out>/overlays/", cmd);
 		TCLAP::SwitchArg quiet("q", "quiet", "no progress lines", cmd);
-		if (!cmd.parse(argc, argv)) return lsm::exitStatusAfterParse(cmd, argc, argv, std::cerr);  // --help, --version or a usage error (printed)
+		if (const int rc = lsm::parseCommandLine(cmd, argc, argv, std::cerr); rc >= 0) return rc;  // --help, --version or a usage error (printed)
 		return lsm::pipeline::runBuildApp({rawlog.getValue(), config.getValue(), out.getValue(), gt.getValue(), frames.getValue(), method.getValue(),
 										   overlays.getValue(), quiet.getValue()},
 										  std::cout, std::cerr);

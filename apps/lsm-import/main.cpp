@@ -32,7 +32,7 @@ int main(int argc, char** argv)
 				 {"start-time", "start_time", "UNIX time added to relative times [s]"}, {"poses-format", "poses_format", "auto | tum | kitti"}})
 			keys.emplace_back(key, std::make_unique<TCLAP::ValueArg<std::string>>("", flag, help + " ([import] " + key + ")", false, "", "VALUE", cmd));
 		TCLAP::SwitchArg quiet("q", "quiet", "no progress lines", cmd);
-		if (!cmd.parse(argc, argv)) return lsm::exitStatusAfterParse(cmd, argc, argv, std::cerr);  // --help, --version or a usage error (printed)
+		if (const int rc = lsm::parseCommandLine(cmd, argc, argv, std::cerr); rc >= 0) return rc;  // --help, --version or a usage error (printed)
 		lsm::importer::ImportOptions opt{left.getValue(), right.getValue(), calib.getValue(), calibR.getValue(), out.getValue(), config.getValue(),
 										 times.getValue(), poses.getValue(), {}, quiet.getValue()};
 		for (const auto& [key, arg] : keys)

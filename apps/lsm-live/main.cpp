@@ -26,7 +26,7 @@ int main(int argc, char** argv)
 		TCLAP::ValueArg<double> duration("d", "duration", "stop after this many seconds (0 = until Ctrl+C or the sensors end)", false, 0, "S", cmd);
 		TCLAP::MultiArg<std::string> set("s", "set", "override a key: section.key=value (repeatable)", false, "S.K=V", cmd);
 		TCLAP::SwitchArg headless("", "headless", "no window", cmd);
-		if (!cmd.parse(argc, argv)) return lsm::exitStatusAfterParse(cmd, argc, argv, std::cerr);  // --help, --version or a usage error (printed)
+		if (const int rc = lsm::parseCommandLine(cmd, argc, argv, std::cerr); rc >= 0) return rc;  // --help, --version or a usage error (printed)
 		if (!(duration.getValue() >= 0))
 		{
 			std::ostringstream msg;

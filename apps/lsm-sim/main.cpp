@@ -19,7 +19,7 @@ int main(int argc, char** argv)
 		TCLAP::ValueArg<std::string> out("o", "out", "output folder", true, "", "DIR", cmd);
 		TCLAP::ValueArg<int> frames("n", "frames", "stop after N stereo frames (0 = whole route)", false, 0, "N", cmd);
 		TCLAP::SwitchArg quiet("q", "quiet", "no progress output", cmd);
-		if (!cmd.parse(argc, argv)) return lsm::exitStatusAfterParse(cmd, argc, argv, std::cerr);  // --help, --version or a usage error (printed)
+		if (const int rc = lsm::parseCommandLine(cmd, argc, argv, std::cerr); rc >= 0) return rc;  // --help, --version or a usage error (printed)
 		return lsm::sim::runSimApp({scene.getValue(), config.getValue(), out.getValue(), frames.getValue(), quiet.getValue()}, std::cout);
 	}
 	catch (const std::exception& e)

@@ -20,3 +20,7 @@ add_test(NAME cli.lsm-live.negative_duration
   COMMAND bash -c "out=$(\"$0\" -c none.ini -o out -d -5 --headless 2>&1); rc=$?; echo \"$out\"; [ $rc -ne 0 ] && grep -q -- '--duration -5: must be >= 0' <<< \"$out\""
           $<TARGET_FILE:lsm-live>)
 set_tests_properties(cli.lsm-sim.bad_value_is_not_a_missing_argument cli.lsm-live.negative_duration PROPERTIES LABELS cli TIMEOUT 60)
+# --help after a bad value: TCLAP stops at the bad value and never reaches --help; a usage error.
+add_test(NAME cli.lsm-sim.help_after_a_bad_value_is_a_usage_error
+  COMMAND bash -c "\"$0\" -n abc -s scene.yaml -o out --help > /dev/null 2>&1; [ $? -eq 1 ]" $<TARGET_FILE:lsm-sim>)
+set_tests_properties(cli.lsm-sim.help_after_a_bad_value_is_a_usage_error PROPERTIES LABELS cli TIMEOUT 60)

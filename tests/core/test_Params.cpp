@@ -85,6 +85,9 @@ TEST(Params, DuplicateKeysInOneSectionAreNamedWithBothLines)
 	{
 		EXPECT_NE(std::string(e.what()).find("config 'f.ini': [a] x is set twice (lines 2 and 7)"), std::string::npos) << e.what();
 	}
+	// MRPT's names are case-insensitive; a backslash joins the next line (into a comment here).
+	EXPECT_THROW(requireNoDuplicateKeys("[A]\nMode = 1\n[a]\nmode = 2\n", "f.ini"), ConfigError);
+	EXPECT_NO_THROW(requireNoDuplicateKeys("[a]\n# a comment \\\nx = 1\nx = 2\n", "f.ini"));
 	// Every shipped configuration is free of them.
 	for (const auto& e : std::filesystem::directory_iterator(std::string(LSM_SOURCE_DIR) + "/config"))
 		if (e.path().extension() == ".ini") EXPECT_NO_THROW(requireNoDuplicateKeys(readTextFile(e.path().string()), e.path().string())) << e.path();

@@ -8,6 +8,7 @@
 #include <mrpt/obs/CObservationStereoImages.h>
 #include <mrpt/serialization/CArchive.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -213,7 +214,7 @@ TEST_F(RawlogRoundTrip, UnclosedWriterLeavesNoRawlog)
 TEST_F(RawlogRoundTrip, RewritingARawlogRemovesTheImagesOfTheEarlierOne)
 {
 	// 5 stereo frames, then 3 under the same name: frames 3 and 4's images (4 files) were left
-	// beside the new rawlog. Files that are not images stay.
+	// beside the new rawlog. Files not named as lsm names its images stay.
 	const std::string file = path("seq.rawlog");
 	const cv::Mat img = pattern(8, 8, 1);
 	auto writeFrames = [&](int n) {
@@ -221,9 +222,10 @@ TEST_F(RawlogRoundTrip, RewritingARawlogRemovesTheImagesOfTheEarlierOne)
 		for (int i = 0; i < n; ++i)
 		{
 			auto st = CObservationStereoImages::Create();
-			const std::string b = "STEREO_" + std::to_string(i);
-			RawlogWriter::saveExternalImage(img, w.imagesDir(), b + "_left.png", 0, st->imageLeft);
-			RawlogWriter::saveExternalImage(img, w.imagesDir(), b + "_right.png", 0, st->imageRight);
+			char b[32];
+			std::snprintf(b, sizeof(b), "STEREO_%06d", i);
+			RawlogWriter::saveExternalImage(img, w.imagesDir(), std::string(b) + "_left.png", 0, st->imageLeft);
+			RawlogWriter::saveExternalImage(img, w.imagesDir(), std::string(b) + "_right.png", 0, st->imageRight);
 			st->hasImageRight = true;
 			w.write(*st);
 		}
@@ -233,11 +235,20 @@ TEST_F(RawlogRoundTrip, RewritingARawlogRemovesTheImagesOfTheEarlierOne)
 	EXPECT_EQ(writeFrames(5), 0u);
 	const std::string dir = RawlogWriter::imagesDirFor(file);
 	writeText("seq_Images/notes.txt", "kept");
+	writeText("seq_Images/holiday.png", "not named as lsm names its images: kept");
 	EXPECT_EQ(writeFrames(3), 4u);
 	std::set<std::string> left;
 	for (const auto& e : std::filesystem::directory_iterator(dir)) left.insert(e.path().filename().string());
-	EXPECT_EQ(left, (std::set<std::string>{"STEREO_0_left.png", "STEREO_0_right.png", "STEREO_1_left.png", "STEREO_1_right.png", "STEREO_2_left.png",
-										   "STEREO_2_right.png", "notes.txt"}));
+	EXPECT_EQ(left, (std::set<std::string>{"STEREO_000000_left.png", "STEREO_000000_right.png", "STEREO_000001_left.png", "STEREO_000001_right.png",
+										   "STEREO_000002_left.png", "STEREO_000002_right.png", "notes.txt", "holiday.png"}));
+	// A linked images folder may be shared: nothing is removed through it.
+	const std::string shared = path("shared");
+	std::filesystem::create_directories(shared);
+	std::filesystem::copy(dir, shared, std::filesystem::copy_options::recursive);
+	std::filesystem::remove_all(dir);
+	std::filesystem::create_directory_symlink(shared, dir);
+	EXPECT_EQ(writeFrames(1), 0u);
+	EXPECT_TRUE(std::filesystem::exists(shared + "/STEREO_000002_left.png"));
 }
 
 TEST_F(RawlogRoundTrip, UncreatableFolderNamesThePath)

@@ -100,7 +100,7 @@ TEST_F(LsmImport, ImportingAgainOverAnEarlierImportLeavesNothingOfIt)
 {
 	// First 3 pairs with poses, then 2 pairs without, into the same rawlog: the first run's
 	// seq.tum (3 poses) and pair 2's images were left beside the new rawlog, and a later build
-	// with [pose] mode = file would have used the wrong trajectory.
+	// with [pose] mode = file would have used the wrong trajectory. The .tum is renamed, not removed.
 	writePairs(dir_ / "data", 3, 32, 16);
 	auto o = options(writeText("calib.txt", kKittiCalib));
 	o.poses = writeText("poses.txt", "1 0 0 0 0 1 0 0 0 0 1 0\n1 0 0 0 0 1 0 0 0 0 1 1\n1 0 0 0 0 1 0 0 0 0 1 2\n");
@@ -116,9 +116,11 @@ TEST_F(LsmImport, ImportingAgainOverAnEarlierImportLeavesNothingOfIt)
 	std::ostringstream log2;
 	ASSERT_EQ(runImportApp(o, log2), 0);
 	EXPECT_FALSE(fs::exists(path("out/seq.tum"))) << log2.str();
+	EXPECT_EQ(readTum(path("out/seq.tum.old")).size(), 3u);	 // kept under another name
 	EXPECT_EQ(count(), 4);
 	EXPECT_EQ(readStereo(o.out).size(), 2u);
-	EXPECT_NE(log2.str().find("removed"), std::string::npos) << log2.str();
+	EXPECT_NE(log2.str().find("removed 2 images"), std::string::npos) << log2.str();
+	EXPECT_NE(log2.str().find("renamed"), std::string::npos) << log2.str();
 }
 
 TEST_F(LsmImport, MiddleburySinglePairKeepsDoffs)

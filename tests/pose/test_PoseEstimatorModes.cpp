@@ -187,6 +187,34 @@ TEST(PoseEstimatorSources, NeitherLaserNorOdometryIsAnError)
 	}
 }
 
+TEST(PoseEstimatorSources, AShortRunDecidesAtTheEndOfItsObservations)
+{
+	// 1 s of stereo only, under source_wait_s = 2 s: process() never decided; the end does.
+	PoseEstimator est(params("icp"));
+	EXPECT_FALSE(est.process(stereo(0.0)));
+	EXPECT_FALSE(est.process(stereo(1.0)));
+	try
+	{
+		est.endOfObservations();
+		FAIL() << "expected an error at the end of the observations";
+	}
+	catch (const std::runtime_error& e)
+	{
+		EXPECT_NE(std::string(e.what()).find("in any observation"), std::string::npos) << e.what();
+	}
+	// With odometry the short run is fine: no error, and the no-laser fallback is reported.
+	PoseEstimator odo(params("icp"));
+	odo.setMinLoggingLevel(mrpt::system::LVL_ERROR);
+	odo.process(odometry(0.0, 0, 0, 0));
+	odo.process(stereo(0.5));
+	EXPECT_NO_THROW(odo.endOfObservations());
+	EXPECT_EQ(odo.effectiveMode(), PoseMode::ODOMETRY);
+	EXPECT_EQ(odo.warnings().size(), 1u);
+	// Nothing at all observed: the same error.
+	PoseEstimator none(params("icp"));
+	EXPECT_THROW(none.endOfObservations(), std::runtime_error);
+}
+
 TEST_F(PoseEstimatorFile, NeitherLaserNorOdometryUsesTheTrajectoryFileIfGiven)
 {
 	auto p = params("icp");

@@ -236,6 +236,14 @@ TEST_P(CorrelationStereoTest, MinDepthWidensTheSearchForTheRig)
 	EXPECT_EQ(cs.numDisparitiesFor(narrow), GetParam() == Matcher::BM ? 176 : 192);
 	cs.setRig(small);  // back to the configured search
 	EXPECT_EQ(cs.maxDisparityPx(), 63);
+	// Multiscale: the half-resolution level (half the width, same block, half the disparities
+	// rounded up to 16) must fit too. 200 px: 176 -> half level 96 + block > 100 px, so 160 (80 + block <= 100).
+	p.multiscale = true;
+	CorrelationStereo ms(GetParam(), p);
+	EXPECT_EQ(ms.numDisparitiesFor(narrow), 160);
+	ms.setRig(narrow);
+	const auto small_pair = testdata::shiftedPair(testdata::randomTexture(200 + 20, 60, 1.0, 40.0, 5), 200, 20);
+	EXPECT_NO_THROW(ms.compute(testdata::bgr(small_pair.left), testdata::bgr(small_pair.right), d));
 }
 
 INSTANTIATE_TEST_SUITE_P(Matchers, CorrelationStereoTest, ::testing::Values(Matcher::BM, Matcher::SGBM), matcherName);

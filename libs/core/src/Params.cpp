@@ -3,6 +3,7 @@
 #include <mrpt/config/CConfigFileBase.h>
 
 #include <algorithm>
+#include <cctype>
 #include <map>
 #include <sstream>
 
@@ -39,21 +40,28 @@ void requireNoDuplicateKeys(const std::string& ini_text, const std::string& file
 		const auto b = s.find_first_not_of(" \t\r"), e = s.find_last_not_of(" \t\r");
 		return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
 	};
+	auto lower = [](std::string s) {
+		for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+		return s;	// MRPT's .ini names are case-insensitive
+	};
 	std::map<std::pair<std::string, std::string>, int> seen;  // (section, key) -> line
 	std::istringstream in(ini_text);
-	std::string line, section;
-	for (int n = 1; std::getline(in, line); ++n)
+	std::string raw, line, section;
+	for (int n = 1, next = 1; std::getline(in, raw); n = ++next)
 	{
+		// MRPT joins a line ending in a backslash with the next one before parsing.
+		line = raw;
+		while (!line.empty() && line.back() == '\\' && std::getline(in, raw)) line.pop_back(), line += raw, ++next;
 		const std::string t = trim(line.substr(0, line.find_first_of(";#")));
 		if (t.empty()) continue;
 		if (t.front() == '[' && t.back() == ']')
 		{
-			section = trim(t.substr(1, t.size() - 2));
+			section = lower(trim(t.substr(1, t.size() - 2)));
 			continue;
 		}
 		const auto eq = t.find('=');
 		if (eq == std::string::npos) continue;
-		const std::string key = trim(t.substr(0, eq));
+		const std::string key = lower(trim(t.substr(0, eq)));
 		const auto [it, fresh] = seen.emplace(std::make_pair(section, key), n);
 		if (!fresh)
 			throw ConfigError("config '" + file + "': [" + section + "] " + key + " is set twice (lines " + std::to_string(it->second) + " and " +

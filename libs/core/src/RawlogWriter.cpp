@@ -8,6 +8,7 @@
 
 #include <cctype>
 #include <filesystem>
+#include <regex>
 #include <set>
 #include <opencv2/imgcodecs.hpp>
 #include <stdexcept>
@@ -31,11 +32,14 @@ void addExternal(const mrpt::img::CImage& im, std::set<std::string>& files)
 	if (im.isExternallyStored()) files.insert(fs::path(im.getExternalStorageFile()).filename().string());
 }
 
-bool isImageFile(const fs::path& p)
+/** An image file as lsm's writers name them: <label>_<6 digits>_left|right|disp.<image extension>. */
+bool isLsmImageFile(const fs::path& p)
 {
 	std::string e = p.extension().string();
 	for (auto& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-	return e == ".png" || e == ".jpg" || e == ".jpeg" || e == ".pgm" || e == ".ppm" || e == ".bmp" || e == ".tif" || e == ".tiff";
+	if (!(e == ".png" || e == ".jpg" || e == ".jpeg" || e == ".pgm" || e == ".ppm" || e == ".bmp" || e == ".tif" || e == ".tiff")) return false;
+	static const std::regex name(R"(.+_[0-9]{6}_(left|right|disp))");
+	return std::regex_match(p.stem().string(), name);
 }
 }  // namespace
 
@@ -103,9 +107,11 @@ void RawlogWriter::close()
 	std::error_code ec;
 	fs::rename(tmp_path_, path_, ec);
 	if (ec) throw std::runtime_error("cannot rename '" + tmp_path_ + "' to '" + path_ + "': " + ec.message());
-	// A rawlog written over an earlier one (fewer frames, other names) leaves its images behind.
+	// A rawlog written over an earlier one (fewer frames) leaves its images behind. Only files named
+	// as lsm's writers name them, and never through a linked folder (it may be shared).
+	if (fs::is_symlink(images_dir_, ec)) return;
 	for (const auto& e : fs::directory_iterator(images_dir_, ec))
-		if (e.is_regular_file(ec) && isImageFile(e.path()) && !impl_->images.count(e.path().filename().string()))
+		if (!e.is_symlink(ec) && e.is_regular_file(ec) && isLsmImageFile(e.path()) && !impl_->images.count(e.path().filename().string()))
 			if (fs::remove(e.path(), ec)) ++stale_removed_;
 }
 }  // namespace lsm

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "lsm/core/FileUtils.h"
+#include "lsm/core/Params.h"
 #include "lsm/stereo/DisparityAlgorithm.h"
 
 namespace lsm::eval
@@ -166,7 +167,9 @@ void DisparityCommand::runMiddlebury(std::ostream& out)
 	std::unique_ptr<mrpt::config::CConfigFileMemory> cfg;
 	if (method_.isSet())
 	{
-		cfg = std::make_unique<mrpt::config::CConfigFileMemory>(readTextFile(config_.getValue()));
+		const std::string text = readTextFile(config_.getValue());
+		requireNoDuplicateKeys(text, config_.getValue());
+		cfg = std::make_unique<mrpt::config::CConfigFileMemory>(text);
 		section_used_ = matcherSection(*cfg);
 		if (save_.isSet()) ensureWritableDirectory(save_.getValue());
 	}

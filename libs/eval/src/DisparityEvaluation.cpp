@@ -137,7 +137,9 @@ std::unique_ptr<mrpt::config::CConfigFileMemory> DisparityEvaluation::sceneConfi
 		{
 			// A misspelt section would be written and never read.
 			const std::string sec = k.substr(0, slash);
-			if (std::find(sections.begin(), sections.end(), sec) == sections.end())
+			// (the method's own section and the one SS reads its initial matcher from may be absent: defaults)
+			const bool read = sec == section || sec == cfg.read_string(section, "initial_section", "stereo_cs");
+			if (!read && std::find(sections.begin(), sections.end(), sec) == sections.end())
 				throw std::runtime_error("--set '" + k + "=" + v + "': the configuration has no section [" + sec + "]");
 			out->write(sec, k.substr(slash + 1), v);
 		}

@@ -261,9 +261,10 @@ int runImportApp(const ImportOptions& opt, std::ostream& out)
 	const std::string tum = (fs::path(opt.out).parent_path() / (fs::path(opt.out).stem().string() + ".tum")).string();
 	if (poses.empty() && fs::exists(tum))
 	{
-		// An earlier import's trajectory beside the new rawlog would be taken for its poses.
-		fs::remove(tum);
-		out << "lsm-import: removed " << tum << " (an earlier import's poses; this one has no --poses)\n";
+		// An earlier import's trajectory beside the new rawlog would be taken for its poses: kept
+		// under another name, in case it was not an earlier import's.
+		fs::rename(tum, tum + ".old");
+		out << "lsm-import: renamed " << tum << " to " << tum << ".old (poses of an earlier import; this one has no --poses)\n";
 	}
 	if (!poses.empty())
 	{

@@ -4,6 +4,7 @@
 #include <mrpt/system/os.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -73,10 +74,15 @@ mrpt::config::CConfigFileMemory mergeConfig(const std::string& ini_path, const s
 	}
 	std::vector<std::string> known;
 	cfg.getAllSections(known);
+	auto lower = [](std::string s) {
+		for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+		return s;
+	};
+	for (auto& k : known) k = lower(k);	 // MRPT's .ini names are case-insensitive
 	for (const auto& o : overrides)
 	{
 		// A misspelt section would be written and never read.
-		if (std::find(known.begin(), known.end(), o[0]) == known.end())
+		if (std::find(known.begin(), known.end(), lower(o[0])) == known.end())
 			throw std::runtime_error("--set " + o[0] + "." + o[1] + "=" + o[2] + ": no section [" + o[0] + "] in '" + ini_path + "'" +
 									 (pipeline_path.empty() ? std::string() : " or its pipeline_config '" + pipeline_path + "'"));
 		cfg.write(o[0], o[1], o[2]);

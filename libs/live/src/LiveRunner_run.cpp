@@ -1,6 +1,7 @@
 // LiveRunner::run(): the processing thread (merge in time order, newest stereo frame only,
 // stall reports, periodic saving, recording).
 #include <cmath>
+#include <exception>
 #include <iomanip>
 #include <map>
 #include <ostream>
@@ -172,7 +173,17 @@ LiveStats LiveRunner::run(const std::atomic<bool>& stop, double duration_s)
 		if (s->thread.joinable()) s->thread.join();
 	pull();
 	m.release(std::numeric_limits<double>::infinity(), true);
-	mb_->finish();
+	// finish() decides the pose-source fallbacks of a short run (an error without laser, odometry
+	// and trajectory file): the outputs, the recording and the summary come first.
+	std::exception_ptr finish_error;
+	try
+	{
+		mb_->finish();
+	}
+	catch (...)
+	{
+		finish_error = std::current_exception();
+	}
 	st.frames_processed = mb_->framesProcessed();
 	st.wall_s = secondsSince(wall0);
 	for (const auto& s : impl_->sensors) st.sensors.push_back(s->stats);
@@ -192,6 +203,7 @@ LiveStats LiveRunner::run(const std::atomic<bool>& stop, double duration_s)
 		if (!out_dir_.empty()) *out_ << "lsm-live: outputs in " << out_dir_ << " (safety_map.png, labels.png, scene.3Dscene, trajectory.tum)\n";
 		if (rec) *out_ << "lsm-live: recorded " << rec->written() << " observations to " << record_path_ << "\n";
 	}
+	if (finish_error) std::rethrow_exception(finish_error);
 	return st;
 }
 

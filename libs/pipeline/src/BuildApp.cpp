@@ -6,6 +6,7 @@
 #include <mrpt/obs/CObservationStereoImages.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -19,6 +20,7 @@
 #include "lsm/core/FileUtils.h"
 #include "lsm/core/Params.h"
 #include "lsm/core/RawlogWriter.h"
+#include "lsm/core/SafetyMapFiles.h"
 #include "lsm/pipeline/MapBuilder.h"
 #include "lsm/pipeline/PrefetchingSource.h"
 #include "lsm/pipeline/RawlogSource.h"
@@ -64,7 +66,7 @@ struct StereoCount
 	std::string truncation;	 //!< why the rawlog ended early ("" = it did not)
 };
 
-StereoCount countStereo(const std::string& rawlog, const pose::PoseEstimator::Parameters& pp)
+StereoCount countStereo(const std::string& rawlog, const pose::PoseEstimator::Parameters& pp, const MapBuilder::Parameters& bp)
 {
 	RawlogSource src(rawlog);
 	StereoCount c;
@@ -72,7 +74,9 @@ StereoCount countStereo(const std::string& rawlog, const pose::PoseEstimator::Pa
 	while (auto o = src.next())
 		if (const auto st = std::dynamic_pointer_cast<mrpt::obs::CObservationStereoImages>(o))
 		{
-			c.external_images |= st->imageLeft.isExternallyStored();
+			if (!bp.usesStereoLabel(st->sensorLabel)) continue;	// frames are counted among the camera's own
+			// (absolute external paths need no images folder)
+			c.external_images |= st->imageLeft.isExternallyStored() && !fs::path(st->imageLeft.getExternalStorageFile()).is_absolute();
 			++c.frames;
 		}
 		else if (std::dynamic_pointer_cast<mrpt::obs::CObservation2DRangeScan>(o))
@@ -87,9 +91,17 @@ StereoCount countStereo(const std::string& rawlog, const pose::PoseEstimator::Pa
 void checkGroundTruthFolder(const std::string& dir)
 {
 	if (!fs::is_directory(dir)) throw std::runtime_error("ground-truth folder '" + dir + "' does not exist");
-	for (const char* f : {"safety_map.yaml", "labels.png", "visible.png"})
-		if (!fs::exists(fs::path(dir) / f))
-			throw std::runtime_error("ground-truth folder '" + dir + "' has no " + f + " (lsm-sim writes it into <out>/gt/)");
+	if (!fs::exists(fs::path(dir) / "safety_map.yaml"))
+		throw std::runtime_error("ground-truth folder '" + dir + "' has no safety_map.yaml (lsm-sim writes it into <out>/gt/)");
+	// Every layer its yaml names must load (the visible layer is optional, as lsm-eval has it).
+	try
+	{
+		readSafetyMap(dir);
+	}
+	catch (const std::exception& e)
+	{
+		throw std::runtime_error("ground-truth folder '" + dir + "': " + e.what());
+	}
 }
 
 /** lsm-build's sections; a section not among them is a typo that would be ignored silently. */
@@ -99,16 +111,24 @@ void checkSections(const mrpt::config::CConfigFileBase& cfg, const std::string& 
 									  "motion",	 "pose",		   "pose_degeneracy", "MetricMaps"};
 	const std::string initial = cfg.read_string("stereo_ss", "initial_section", "");
 	if (!initial.empty()) known.push_back(initial);	 // SS's initial matcher may have a section of its own
-	const std::vector<std::string> prefixes = {"pose_icp_", "MetricMaps_"};	// MRPT's ICP-SLAM and map blocks
+	// MRPT's ICP-SLAM and map blocks; stereo_* (other matchers' sections, e.g. for lsm-eval disparity)
+	const std::vector<std::string> prefixes = {"pose_icp_", "MetricMaps_", "stereo_"};
 	std::vector<std::string> sections;
 	cfg.getAllSections(sections);
-	for (const auto& s : sections)
+	auto lower = [](std::string s) {
+		for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+		return s;
+	};
+	std::vector<std::string> known_lc;
+	for (const auto& k : known) known_lc.push_back(lower(k));
+	for (const auto& section : sections)
 	{
-		if (s.empty() || std::find(known.begin(), known.end(), s) != known.end()) continue;
-		if (std::any_of(prefixes.begin(), prefixes.end(), [&](const std::string& p) { return s.rfind(p, 0) == 0; })) continue;
+		const std::string s = lower(section);	// MRPT's .ini names are case-insensitive
+		if (s.empty() || std::find(known_lc.begin(), known_lc.end(), s) != known_lc.end()) continue;
+		if (std::any_of(prefixes.begin(), prefixes.end(), [&](const std::string& p) { return s.rfind(lower(p), 0) == 0; })) continue;
 		std::string list;
 		for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
-		throw std::runtime_error("config '" + file + "': unknown section [" + s + "] (known: " + list + ", pose_icp_*, MetricMaps_*)");
+		throw std::runtime_error("config '" + file + "': unknown section [" + section + "] (known: " + list + ", pose_icp_*, MetricMaps_*, stereo_*)");
 	}
 }
 
@@ -143,10 +163,12 @@ int runBuildApp(const BuildOptions& opt, std::ostream& out, std::ostream& err)
 	const auto cfg = loadConfig(opt);
 	if (!opt.gt_dir.empty()) checkGroundTruthFolder(opt.gt_dir);
 	MapBuilder mb(cfg);
-	const StereoCount count = countStereo(opt.rawlog, mb.poseEstimator().parameters());
+	const StereoCount count = countStereo(opt.rawlog, mb.poseEstimator().parameters(), mb.parameters());
 	const int total = count.frames;
 	if (total == 0 && !count.truncation.empty())
 		throw std::runtime_error("rawlog '" + opt.rawlog + "' ends before its first stereo observation (" + count.truncation + ")");
+	if (total == 0 && !mb.parameters().stereo_label.empty())
+		throw std::runtime_error("rawlog '" + opt.rawlog + "' has no stereo observations labelled '" + mb.parameters().stereo_label + "' ([build] stereo_label)");
 	if (total == 0) throw std::runtime_error("rawlog '" + opt.rawlog + "' has no stereo observations (CObservationStereoImages)");
 	// Without laser and odometry, the error (or the trajectory_file fallback) now, not after the run.
 	pose::PoseEstimator::resolveSources(mb.poseEstimator().parameters(), count.laser, count.odometry);

@@ -87,11 +87,21 @@ int CorrelationStereo::numDisparitiesFor(const StereoRig& rig) const
 {
 	if (p_.min_depth_m <= 0 || !(rig.fx > 0) || !(rig.baseline_m > 0)) return configured_num_disparities_;
 	// The search covers [min_disparity, min_disparity + n - 1]; the nearest depth's disparity must be in it.
-	const double d_near = rig.disparityFromDepth(p_.min_depth_m);
+	const double d_near = std::min(rig.disparityFromDepth(p_.min_depth_m), 1024.0);	 // (a tiny min_depth_m: no int overflow)
 	const int need = static_cast<int>(std::ceil(d_near)) - p_.min_disparity + 1;
 	int n = std::clamp((std::max(need, configured_num_disparities_) + 15) / 16 * 16, 16, 256);
-	// The matcher needs min_disparity + n + block size <= the image width.
-	if (rig.width > 0) n = std::min(n, std::max(configured_num_disparities_, (rig.width - p_.min_disparity - p_.blockSize(matcher_)) / 16 * 16));
+	if (rig.width <= 0) return n;
+	// The matcher needs min_disparity + n + block size <= the image width, and the half-resolution
+	// level of multiscale mode the same at half the width (halfResolution()).
+	auto fits = [&](int k) {
+		if (p_.min_disparity + k + p_.blockSize(matcher_) > rig.width) return false;
+		if (!p_.multiscale) return true;
+		Parameters q = p_;
+		q.num_disparities = k;
+		const Parameters h = q.halfResolution();
+		return h.min_disparity + h.num_disparities + h.blockSize(matcher_) <= (rig.width + 1) / 2;
+	};
+	while (n > configured_num_disparities_ && !fits(n)) n -= 16;
 	return n;
 }
 

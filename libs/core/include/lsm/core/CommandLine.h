@@ -1,28 +1,40 @@
 #pragma once
-/** @file Command-line helpers shared by the apps (no MRPT headers: the TCLAP type is a template
- * parameter). */
-#include <cstring>
+/** @file Command-line parsing shared by the apps (MRPT's bundled TCLAP). */
+#include <mrpt/3rdparty/tclap/CmdLine.h>
+
 #include <ostream>
 #include <string>
 
 namespace lsm
 {
-/** Exit status after MRPT's TCLAP `CmdLine::parse` returned false. MRPT's TCLAP returns false both
- * when it handled --help / --version (usage printed: success, 0) and when the arguments were wrong
- * (its error printed: failure, 1); either way the app must stop there instead of running with
- * empty values. On failure the required arguments that were not given are named on `err` (TCLAP
- * only says "One or more required arguments missing!"). */
-template <class CmdLine>
-int exitStatusAfterParse(CmdLine& cmd, int argc, char** argv, std::ostream& err)
+namespace detail
 {
-	for (int i = 1; i < argc; ++i)
+/** TCLAP's standard output that remembers whether parsing failed. */
+class RecordingOutput : public TCLAP::StdOutput
+{
+   public:
+	void failure(TCLAP::CmdLineInterface& c, TCLAP::ArgException& e) override
 	{
-		const char* a = argv[i];
-		if (!std::strcmp(a, "--")) break;
-		if (!std::strcmp(a, "-h") || !std::strcmp(a, "--help") || !std::strcmp(a, "--version")) return 0;
+		failed = true;
+		TCLAP::StdOutput::failure(c, e);
 	}
-	// TCLAP stops at the first bad argument, so arguments after it are not "set" either: only those
-	// absent from the command line are missing.
+	bool failed = false;
+};
+}  // namespace detail
+
+/** Parses the command line. Returns -1 when the app should run, else its exit status: MRPT's TCLAP
+ * returns false from parse() both after --help / --version (usage printed: 0) and after a usage
+ * error (message printed: 1), and an app that ignored it ran on with empty values. After a usage
+ * error the required arguments that are absent from the command line are named on `err` (TCLAP
+ * only says "One or more required arguments missing!"; it stops at the first bad argument, so
+ * arguments after it are not "set" either). */
+inline int parseCommandLine(TCLAP::CmdLine& cmd, int argc, char** argv, std::ostream& err)
+{
+	static detail::RecordingOutput output;	// TCLAP keeps a pointer; the parse is over on return
+	output.failed = false;
+	cmd.setOutput(&output);
+	if (cmd.parse(argc, argv)) return -1;
+	if (!output.failed) return 0;  // --help or --version
 	auto given = [&](const std::string& flag, const std::string& name) {
 		for (int i = 1; i < argc; ++i)
 		{

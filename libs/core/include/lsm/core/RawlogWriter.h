@@ -43,8 +43,10 @@ class RawlogWriter
 								  mrpt::img::CImage& out);
 
 	void write(const mrpt::serialization::CSerializable& obj);
-	/** Flushes and renames to the final name. Image files of the images folder that no written
-	 * observation refers to (left by an earlier rawlog of the same name) are removed. */
+	/** Flushes and renames to the final name. Image files of the images folder named as lsm's
+	 * writers name them (<label>_<NNNNNN>_left|right|disp.<ext>) that no written stereo or image
+	 * observation refers to (left by an earlier rawlog of the same name) are removed; nothing is
+	 * removed when the images folder is a symbolic link (it may be shared). */
 	void close();
 	size_t objectsWritten() const { return count_; }
 	/** Image files close() removed from the images folder. */

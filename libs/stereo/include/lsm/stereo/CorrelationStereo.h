@@ -74,10 +74,13 @@ class CorrelationStereo : public DisparityAlgorithm
 		/** @name Both matchers @{ */
 		int num_disparities = 64;  //!< disparities searched [px], multiple of 16 in [16, 256]; 64 -> Z >= f*B/64
 		/** Nearest depth the search must cover [m]; 0 = num_disparities as given. Otherwise setRig()
-		 * widens the search, when the pair's rig needs it, to f * baseline / min_depth_m (rounded up
-		 * to 16, at most 256): num_disparities is then the smallest search. A rig with a longer
-		 * baseline or focal length (KITTI: f * B = 388 px m, 64 disparities only reach 6 m) no
-		 * longer loses everything nearer without a word. [0, 100] */
+		 * widens the search, when the pair's rig needs it, until it includes the disparity
+		 * f * baseline / min_depth_m (the count rounded up to 16; at most 256 and what the image
+		 * width, and in multiscale mode its half-resolution level, allow): num_disparities is then
+		 * the smallest search. A rig with a longer baseline or focal length (KITTI: f * B = 388 px m,
+		 * 64 disparities only reach 6 m) no longer loses everything nearer without a word. The
+		 * matcher's time grows with the count (256: about 4x of 64) and, without pad_left_border,
+		 * so does the invalid strip at the left border. [0, 100] */
 		double min_depth_m = 0.0;
 		int min_disparity = 0;	//!< smallest disparity searched [px], [0, 256]
 		int uniqueness_ratio = 10;	//!< best cost must beat the 2nd best by this margin [%], [0, 100]
