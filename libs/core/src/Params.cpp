@@ -34,16 +34,19 @@ void requirePositive(const std::string& section, const std::string& key, double 
 	}
 }
 
+std::string lowerAscii(std::string s)
+{
+	for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+	return s;
+}
+
 void requireNoDuplicateKeys(const std::string& ini_text, const std::string& file)
 {
 	auto trim = [](std::string s) {
 		const auto b = s.find_first_not_of(" \t\r"), e = s.find_last_not_of(" \t\r");
 		return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
 	};
-	auto lower = [](std::string s) {
-		for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-		return s;	// MRPT's .ini names are case-insensitive
-	};
+	const auto lower = lowerAscii;
 	std::map<std::pair<std::string, std::string>, int> seen;  // (section, key) -> line
 	std::istringstream in(ini_text);
 	std::string raw, line, section;

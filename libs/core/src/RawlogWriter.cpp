@@ -6,7 +6,6 @@
 #include <mrpt/obs/CObservationStereoImages.h>
 #include <mrpt/serialization/CArchive.h>
 
-#include <cctype>
 #include <filesystem>
 #include <regex>
 #include <set>
@@ -14,6 +13,7 @@
 #include <stdexcept>
 
 #include "lsm/core/FileUtils.h"
+#include "lsm/core/Params.h"
 
 namespace fs = std::filesystem;
 
@@ -35,8 +35,7 @@ void addExternal(const mrpt::img::CImage& im, std::set<std::string>& files)
 /** An image file as lsm's writers name them: <label>_<6 digits>_left|right|disp.<image extension>. */
 bool isLsmImageFile(const fs::path& p)
 {
-	std::string e = p.extension().string();
-	for (auto& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+	const std::string e = lowerAscii(p.extension().string());
 	if (!(e == ".png" || e == ".jpg" || e == ".jpeg" || e == ".pgm" || e == ".ppm" || e == ".bmp" || e == ".tif" || e == ".tiff")) return false;
 	static const std::regex name(R"(.+_[0-9]{6}_(left|right|disp))");
 	return std::regex_match(p.stem().string(), name);

@@ -4,7 +4,6 @@
 #include <mrpt/system/os.h>
 
 #include <algorithm>
-#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -74,10 +73,7 @@ mrpt::config::CConfigFileMemory mergeConfig(const std::string& ini_path, const s
 	}
 	std::vector<std::string> known;
 	cfg.getAllSections(known);
-	auto lower = [](std::string s) {
-		for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-		return s;
-	};
+	const auto lower = lowerAscii;
 	for (auto& k : known) k = lower(k);	 // MRPT's .ini names are case-insensitive
 	for (const auto& o : overrides)
 	{

@@ -6,7 +6,6 @@
 #include <mrpt/obs/CObservationStereoImages.h>
 
 #include <algorithm>
-#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -115,10 +114,7 @@ void checkSections(const mrpt::config::CConfigFileBase& cfg, const std::string& 
 	const std::vector<std::string> prefixes = {"pose_icp_", "MetricMaps_", "stereo_"};
 	std::vector<std::string> sections;
 	cfg.getAllSections(sections);
-	auto lower = [](std::string s) {
-		for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-		return s;
-	};
+	const auto lower = lowerAscii;
 	std::vector<std::string> known_lc;
 	for (const auto& k : known) known_lc.push_back(lower(k));
 	for (const auto& section : sections)

@@ -30,6 +30,8 @@ void requirePositive(const std::string& section, const std::string& key, double 
 
 /** Throws naming the first key of `section` in `cfg` that is not in `known` (typos in .ini files). */
 void requireKnownKeys(const mrpt::config::CConfigFileBase& cfg, const std::string& section, const std::vector<std::string>& known);
+/** `s` in ASCII lower case (MRPT's .ini section and key names are case-insensitive). */
+std::string lowerAscii(std::string s);
 /** Throws ConfigError naming `file`, the section, the key and both line numbers when the .ini text
  * sets a key twice in one section: MRPT keeps the last one silently, so an edit near the top of a
  * long file would have no effect. */
