@@ -5,6 +5,7 @@
 
 #include "lsm/core/CommandLine.h"
 #include "lsm/core/ErrorText.h"
+#include "lsm/core/FileUtils.h"
 #include "lsm/pipeline/BuildApp.h"
 #include "lsm/registerAllClasses.h"
 
@@ -15,7 +16,7 @@ int main(int argc, char** argv)
 		lsm::registerAllClasses();
 		TCLAP::CmdLine cmd("lsm-build: builds the local safety map of a rawlog (stereo + laser + odometry)", ' ', LSM_VERSION);
 		TCLAP::ValueArg<std::string> rawlog("r", "rawlog", "input rawlog (images in <name>_Images/ beside it)", true, "", "FILE", cmd);
-		TCLAP::ValueArg<std::string> config("c", "config", "pipeline configuration (.ini; default: config/build-cs.ini of the source tree)", false, LSM_DEFAULT_BUILD_INI, "FILE", cmd);
+		TCLAP::ValueArg<std::string> config("c", "config", "pipeline configuration (.ini; default: config/build-cs.ini of the source tree)", false, lsm::shippedFile(LSM_DEFAULT_BUILD_INI, "config/build-cs.ini"), "FILE", cmd);
 		TCLAP::ValueArg<std::string> out("o", "out", "output folder", true, "", "DIR", cmd);
 		TCLAP::ValueArg<std::string> gt("g", "gt", "ground-truth folder (lsm-sim's gt/): prints Table II", false, "", "DIR", cmd);
 		TCLAP::ValueArg<std::string> frames("f", "frames", "stereo frames A:B to process (B exclusive)", false, "", "A:B", cmd);

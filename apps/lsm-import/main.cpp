@@ -7,6 +7,7 @@
 
 #include "lsm/core/CommandLine.h"
 #include "lsm/core/ErrorText.h"
+#include "lsm/core/FileUtils.h"
 #include "lsm/importer/ImportApp.h"
 
 int main(int argc, char** argv)
@@ -19,7 +20,7 @@ int main(int argc, char** argv)
 		TCLAP::ValueArg<std::string> calib("k", "calib", "calibration: KITTI calib_cam_to_cam.txt / calib.txt, Middlebury calib.txt, or the left camera_info YAML", true, "", "FILE", cmd);
 		TCLAP::ValueArg<std::string> calibR("", "calib-right", "the right camera_info YAML (ROS/OpenCV format)", false, "", "FILE", cmd);
 		TCLAP::ValueArg<std::string> out("o", "out", "rawlog to write (.rawlog)", true, "", "FILE", cmd);
-		TCLAP::ValueArg<std::string> config("c", "config", "configuration with an [import] section (default: config/import.ini of the source tree)", false, LSM_DEFAULT_IMPORT_INI, "FILE", cmd);
+		TCLAP::ValueArg<std::string> config("c", "config", "configuration with an [import] section (default: config/import.ini of the source tree)", false, lsm::shippedFile(LSM_DEFAULT_IMPORT_INI, "config/import.ini"), "FILE", cmd);
 		TCLAP::ValueArg<std::string> times("t", "times", "timestamps file, one time [s] per pair (KITTI times.txt)", false, "", "FILE", cmd);
 		TCLAP::ValueArg<std::string> poses("p", "poses", "pose file (TUM or KITTI poses) -> <out stem>.tum beside the rawlog", false, "", "FILE", cmd);
 		std::vector<std::pair<std::string, std::unique_ptr<TCLAP::ValueArg<std::string>>>> keys;  // [import] key, flag

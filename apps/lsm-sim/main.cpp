@@ -5,6 +5,7 @@
 
 #include "lsm/core/CommandLine.h"
 #include "lsm/core/ErrorText.h"
+#include "lsm/core/FileUtils.h"
 #include "lsm/registerAllClasses.h"
 #include "lsm/sim/SimApp.h"
 
@@ -15,7 +16,7 @@ int main(int argc, char** argv)
 		lsm::registerAllClasses();
 		TCLAP::CmdLine cmd("lsm-sim: renders a scene into an MRPT rawlog (STEREO, LIDAR, ODOMETRY) plus ground truth", ' ', LSM_VERSION);
 		TCLAP::ValueArg<std::string> scene("s", "scene", "scene YAML file (see config/scenes/README.md)", true, "", "FILE", cmd);
-		TCLAP::ValueArg<std::string> config("c", "config", "sensor parameters (.ini; default: config/sim.ini of the source tree)", false, LSM_DEFAULT_SIM_INI, "FILE", cmd);
+		TCLAP::ValueArg<std::string> config("c", "config", "sensor parameters (.ini; default: config/sim.ini of the source tree)", false, lsm::shippedFile(LSM_DEFAULT_SIM_INI, "config/sim.ini"), "FILE", cmd);
 		TCLAP::ValueArg<std::string> out("o", "out", "output folder", true, "", "DIR", cmd);
 		TCLAP::ValueArg<int> frames("n", "frames", "stop after N stereo frames (0 = whole route)", false, 0, "N", cmd);
 		TCLAP::SwitchArg quiet("q", "quiet", "no progress output", cmd);

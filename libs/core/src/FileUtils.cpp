@@ -61,4 +61,15 @@ std::string readTextFile(const std::string& path)
 	ss << f.rdbuf();
 	return ss.str();
 }
+std::string shippedFile(const std::string& compiled, const std::string& relative, const std::string& exe)
+{
+	std::error_code ec;
+	if (fs::exists(compiled, ec)) return compiled;
+	const fs::path self = exe.empty() ? fs::read_symlink("/proc/self/exe", ec) : fs::path(exe);
+	if (self.empty()) return compiled;
+	const fs::path dir = self.parent_path();
+	for (const fs::path& c : {dir / ".." / ".." / relative, dir / ".." / "share" / "lsm" / relative})
+		if (fs::exists(c, ec)) return fs::weakly_canonical(c, ec).string();
+	return compiled;
+}
 }  // namespace lsm

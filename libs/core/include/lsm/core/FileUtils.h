@@ -19,4 +19,10 @@ void ensureWritableDirectory(const std::string& dir);
 /** Reads a whole text file; throws naming the file. */
 std::string readTextFile(const std::string& path);
 
+/** A shipped default file (e.g. config/build-cs.ini): `compiled` (the source tree's path, compiled
+ * into the app) if it exists, else `<exe dir>/../../<relative>` (the source tree beside a build
+ * folder that was moved with it), else `<exe dir>/../share/lsm/<relative>`; `compiled` if none
+ * exists (the app's error then names it). `exe` = the running binary ("" = /proc/self/exe). */
+std::string shippedFile(const std::string& compiled, const std::string& relative, const std::string& exe = "");
+
 }  // namespace lsm
