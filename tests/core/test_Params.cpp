@@ -90,7 +90,10 @@ TEST(Params, DuplicateKeysInOneSectionAreNamedWithBothLines)
 	EXPECT_NO_THROW(requireNoDuplicateKeys("[a]\n# a comment \\\nx = 1\nx = 2\n", "f.ini"));
 	// Every shipped configuration is free of them.
 	for (const auto& e : std::filesystem::directory_iterator(std::string(LSM_SOURCE_DIR) + "/config"))
-		if (e.path().extension() == ".ini") EXPECT_NO_THROW(requireNoDuplicateKeys(readTextFile(e.path().string()), e.path().string())) << e.path();
+		if (e.path().extension() == ".ini")
+		{
+			EXPECT_NO_THROW(requireNoDuplicateKeys(readTextFile(e.path().string()), e.path().string())) << e.path();
+		}
 }
 
 TEST(Params, RangeChecksNameTheKey)

@@ -2,8 +2,10 @@
 
 #include <unistd.h>
 
+#include <cctype>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -71,5 +73,12 @@ std::string shippedFile(const std::string& compiled, const std::string& relative
 	for (const fs::path& c : {dir / ".." / ".." / relative, dir / ".." / "share" / "lsm" / relative})
 		if (fs::exists(c, ec)) return fs::weakly_canonical(c, ec).string();
 	return compiled;
+}
+bool hasImageExtension(const fs::path& p)
+{
+	static const std::set<std::string> ext = {".png", ".jpg", ".jpeg", ".ppm", ".pgm", ".bmp", ".tif", ".tiff"};
+	std::string e = p.extension().string();
+	for (auto& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+	return ext.count(e) > 0;
 }
 }  // namespace lsm

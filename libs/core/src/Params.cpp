@@ -7,6 +7,8 @@
 #include <map>
 #include <sstream>
 
+#include "lsm/core/FileUtils.h"
+
 namespace lsm
 {
 void throwConfigError(const std::string& section, const std::string& key, const std::string& msg)
@@ -70,6 +72,27 @@ void requireNoDuplicateKeys(const std::string& ini_text, const std::string& file
 			throw ConfigError("config '" + file + "': [" + section + "] " + key + " is set twice (lines " + std::to_string(it->second) + " and " +
 							  std::to_string(n) + "); MRPT would keep the last one");
 	}
+}
+
+std::string readIniText(const std::string& path)
+{
+	std::string text = readTextFile(path);
+	requireNoDuplicateKeys(text, path);
+	return text;
+}
+
+std::string firstUnknownSection(const mrpt::config::CConfigFileBase& cfg, const std::vector<std::string>& known, const std::vector<std::string>& prefixes)
+{
+	std::vector<std::string> sections;
+	cfg.getAllSections(sections);
+	for (const auto& section : sections)
+	{
+		const std::string s = lowerAscii(section);
+		if (s.empty() || std::any_of(known.begin(), known.end(), [&](const std::string& k) { return lowerAscii(k) == s; })) continue;
+		if (std::any_of(prefixes.begin(), prefixes.end(), [&](const std::string& p) { return s.rfind(lowerAscii(p), 0) == 0; })) continue;
+		return section;
+	}
+	return "";
 }
 
 void requireKnownKeys(const mrpt::config::CConfigFileBase& cfg, const std::string& section, const std::vector<std::string>& known)

@@ -13,7 +13,6 @@
 #include <stdexcept>
 
 #include "lsm/core/FileUtils.h"
-#include "lsm/core/Params.h"
 
 namespace fs = std::filesystem;
 
@@ -35,8 +34,7 @@ void addExternal(const mrpt::img::CImage& im, std::set<std::string>& files)
 /** An image file as lsm's writers name them: <label>_<6 digits>_left|right|disp.<image extension>. */
 bool isLsmImageFile(const fs::path& p)
 {
-	const std::string e = lowerAscii(p.extension().string());
-	if (!(e == ".png" || e == ".jpg" || e == ".jpeg" || e == ".pgm" || e == ".ppm" || e == ".bmp" || e == ".tif" || e == ".tiff")) return false;
+	if (!hasImageExtension(p)) return false;
 	static const std::regex name(R"(.+_[0-9]{6}_(left|right|disp))");
 	return std::regex_match(p.stem().string(), name);
 }

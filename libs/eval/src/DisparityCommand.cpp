@@ -167,9 +167,7 @@ void DisparityCommand::runMiddlebury(std::ostream& out)
 	std::unique_ptr<mrpt::config::CConfigFileMemory> cfg;
 	if (method_.isSet())
 	{
-		const std::string text = readTextFile(config_.getValue());
-		requireNoDuplicateKeys(text, config_.getValue());
-		cfg = std::make_unique<mrpt::config::CConfigFileMemory>(text);
+		cfg = std::make_unique<mrpt::config::CConfigFileMemory>(readIniText(config_.getValue()));
 		section_used_ = matcherSection(*cfg);
 		if (save_.isSet()) ensureWritableDirectory(save_.getValue());
 	}

@@ -74,10 +74,7 @@ namespace
 {
 bool isImageFile(const fs::path& p)
 {
-	static const std::set<std::string> ext = {".png", ".jpg", ".jpeg", ".ppm", ".pgm", ".bmp", ".tif", ".tiff"};
-	std::string e = p.extension().string();
-	std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-	return fs::is_regular_file(p) && ext.count(e);
+	return fs::is_regular_file(p) && hasImageExtension(p);
 }
 
 std::vector<fs::path> listImages(const std::string& dir)
@@ -178,9 +175,7 @@ mrpt::config::CConfigFileMemory loadConfig(const ImportOptions& opt)
 	if (!opt.config.empty())
 	{
 		if (!fs::exists(opt.config)) throw std::runtime_error("config file '" + opt.config + "' does not exist");
-		const std::string text = readTextFile(opt.config);
-		requireNoDuplicateKeys(text, opt.config);
-		cfg.setContent(text);
+		cfg.setContent(readIniText(opt.config));
 	}
 	for (const auto& [k, v] : opt.overrides) cfg.write("import", k, v);
 	return mrpt::config::CConfigFileMemory(cfg.getContent());  // re-parse: trims MRPT's padded keys

@@ -49,9 +49,7 @@ namespace
 mrpt::config::CConfigFileMemory mergeConfig(const std::string& ini_path, const std::vector<std::array<std::string, 3>>& overrides, std::string& pipeline_path)
 {
 	if (!fs::exists(ini_path)) throw std::runtime_error("config file '" + ini_path + "' does not exist");
-	const std::string live_text = readTextFile(ini_path);
-	requireNoDuplicateKeys(live_text, ini_path);
-	const mrpt::config::CConfigFileMemory live(live_text);
+	const mrpt::config::CConfigFileMemory live(readIniText(ini_path));
 	std::string pipe = live.read_string("live", "pipeline_config", "");
 	for (const auto& o : overrides)
 		if (o[0] == "live" && o[1] == "pipeline_config") pipe = o[2];
@@ -60,9 +58,7 @@ mrpt::config::CConfigFileMemory mergeConfig(const std::string& ini_path, const s
 	{
 		pipeline_path = fs::path(pipe).is_absolute() ? pipe : (fs::path(ini_path).parent_path() / pipe).string();
 		if (!fs::exists(pipeline_path)) throwConfigError("live", "pipeline_config", "file '" + pipeline_path + "' does not exist");
-		const std::string text = readTextFile(pipeline_path);
-		requireNoDuplicateKeys(text, pipeline_path);
-		cfg.setContent(text);
+		cfg.setContent(readIniText(pipeline_path));
 	}
 	std::vector<std::string> sections, keys;
 	live.getAllSections(sections);

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
+#include <optional>
 #include <ostream>
 #include <sstream>
 #include <stdexcept>
@@ -69,7 +70,6 @@ StereoCount countStereo(const std::string& rawlog, const pose::PoseEstimator::Pa
 {
 	RawlogSource src(rawlog);
 	StereoCount c;
-	auto ours = [](const std::string& want, const std::string& label) { return want.empty() || want == label; };
 	while (auto o = src.next())
 		if (const auto st = std::dynamic_pointer_cast<mrpt::obs::CObservationStereoImages>(o))
 		{
@@ -79,15 +79,15 @@ StereoCount countStereo(const std::string& rawlog, const pose::PoseEstimator::Pa
 			++c.frames;
 		}
 		else if (std::dynamic_pointer_cast<mrpt::obs::CObservation2DRangeScan>(o))
-			c.laser |= ours(pp.laser_label, o->sensorLabel);
+			c.laser |= pp.usesLaserLabel(o->sensorLabel);
 		else if (std::dynamic_pointer_cast<mrpt::obs::CObservationOdometry>(o))
-			c.odometry |= ours(pp.odometry_label, o->sensorLabel);
+			c.odometry |= pp.usesOdometryLabel(o->sensorLabel);
 	if (src.truncated()) c.truncation = src.problem();
 	return c;
 }
 
-/** Everything --gt needs, checked before the first frame (not after the whole run). */
-void checkGroundTruthFolder(const std::string& dir)
+/** The ground truth of --gt, loaded (and so checked) before the first frame, not after the whole run. */
+SafetyMapData loadGroundTruth(const std::string& dir)
 {
 	if (!fs::is_directory(dir)) throw std::runtime_error("ground-truth folder '" + dir + "' does not exist");
 	if (!fs::exists(fs::path(dir) / "safety_map.yaml"))
@@ -95,7 +95,7 @@ void checkGroundTruthFolder(const std::string& dir)
 	// Every layer its yaml names must load (the visible layer is optional, as lsm-eval has it).
 	try
 	{
-		readSafetyMap(dir);
+		return readSafetyMap(dir);
 	}
 	catch (const std::exception& e)
 	{
@@ -111,29 +111,17 @@ void checkSections(const mrpt::config::CConfigFileBase& cfg, const std::string& 
 	const std::string initial = cfg.read_string("stereo_ss", "initial_section", "");
 	if (!initial.empty()) known.push_back(initial);	 // SS's initial matcher may have a section of its own
 	// MRPT's ICP-SLAM and map blocks; stereo_* (other matchers' sections, e.g. for lsm-eval disparity)
-	const std::vector<std::string> prefixes = {"pose_icp_", "MetricMaps_", "stereo_"};
-	std::vector<std::string> sections;
-	cfg.getAllSections(sections);
-	const auto lower = lowerAscii;
-	std::vector<std::string> known_lc;
-	for (const auto& k : known) known_lc.push_back(lower(k));
-	for (const auto& section : sections)
-	{
-		const std::string s = lower(section);	// MRPT's .ini names are case-insensitive
-		if (s.empty() || std::find(known_lc.begin(), known_lc.end(), s) != known_lc.end()) continue;
-		if (std::any_of(prefixes.begin(), prefixes.end(), [&](const std::string& p) { return s.rfind(lower(p), 0) == 0; })) continue;
-		std::string list;
-		for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
-		throw std::runtime_error("config '" + file + "': unknown section [" + section + "] (known: " + list + ", pose_icp_*, MetricMaps_*, stereo_*)");
-	}
+	const std::string section = firstUnknownSection(cfg, known, {"pose_icp_", "MetricMaps_", "stereo_"});
+	if (section.empty()) return;
+	std::string list;
+	for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+	throw std::runtime_error("config '" + file + "': unknown section [" + section + "] (known: " + list + ", pose_icp_*, MetricMaps_*, stereo_*)");
 }
 
 mrpt::config::CConfigFileMemory loadConfig(const BuildOptions& opt)
 {
 	if (!fs::exists(opt.config)) throw std::runtime_error("config file '" + opt.config + "' does not exist");
-	const std::string text = readTextFile(opt.config);
-	requireNoDuplicateKeys(text, opt.config);
-	mrpt::config::CConfigFileMemory cfg(text);
+	mrpt::config::CConfigFileMemory cfg(readIniText(opt.config));
 	checkSections(cfg, opt.config);
 	if (!opt.frames.empty())
 	{
@@ -157,7 +145,8 @@ int runBuildApp(const BuildOptions& opt, std::ostream& out, std::ostream& err)
 {
 	const auto t0 = std::chrono::steady_clock::now();
 	const auto cfg = loadConfig(opt);
-	if (!opt.gt_dir.empty()) checkGroundTruthFolder(opt.gt_dir);
+	std::optional<SafetyMapData> gt;
+	if (!opt.gt_dir.empty()) gt = loadGroundTruth(opt.gt_dir);
 	MapBuilder mb(cfg);
 	const StereoCount count = countStereo(opt.rawlog, mb.poseEstimator().parameters(), mb.parameters());
 	const int total = count.frames;
@@ -223,7 +212,7 @@ int runBuildApp(const BuildOptions& opt, std::ostream& out, std::ostream& err)
 	for (const auto& w : mb.poseEstimator().warnings()) err << "lsm-build: WARNING: " << w << "\n";
 	mb.writeOutputs(opt.out_dir);
 	const BuildReport report(mb, opt, src, frame_error, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
-							 cfg.getContent());
+							 cfg.getContent(), gt ? &*gt : nullptr);
 	report.write(opt.out_dir, out);
 	if (mb.maxDisparityPx() > 0)
 	{

@@ -198,7 +198,7 @@ nlohmann::json latency(const CSafetyGridMap& map, const SafetyMapData& gt)
 }  // namespace
 
 BuildReport::BuildReport(const MapBuilder& mb, const BuildOptions& opt, const RawlogSource& src, const std::string& frame_error, double seconds,
-						 const std::string& config_text)
+						 const std::string& config_text, const SafetyMapData* gt)
 {
 	j_["tool"] = "lsm-build";
 	j_["rawlog"] = opt.rawlog;
@@ -226,7 +226,7 @@ BuildReport::BuildReport(const MapBuilder& mb, const BuildOptions& opt, const Ra
 	if (const auto* e = mb.evidenceMap()) j_["evidence_map"] = {{"occupied_horizontal", e->countOccupied(EvidenceGrid::Horizontal)}, {"occupied_vertical", e->countOccupied(EvidenceGrid::Vertical)}, {"memory_bytes", e->memoryBytes()}};
 	if (const auto* g = mb.motionGrid()) j_["motion_grid"] = {{"frames", g->frames()}, {"occluding_edges", mb.occludingEdges()}};
 	addTiming(mb);
-	if (!opt.gt_dir.empty()) addGroundTruth(mb, opt);
+	if (gt) addGroundTruth(mb, opt, *gt);
 }
 
 void BuildReport::addTiming(const MapBuilder& mb)
@@ -253,9 +253,8 @@ void BuildReport::addTiming(const MapBuilder& mb)
 	j_["first_labelled_frame"] = first;
 }
 
-void BuildReport::addGroundTruth(const MapBuilder& mb, const BuildOptions& opt)
+void BuildReport::addGroundTruth(const MapBuilder& mb, const BuildOptions& opt, SafetyMapData gt)
 {
-	SafetyMapData gt = readSafetyMap(opt.gt_dir);
 	const SafetyMapData& m = mb.safetyMap().data();
 	// A run that stops before the route's end (--frames A:B) is scored on the cells the truth has
 	// seen by its last frame: the rest of the route's cells would count as missed.

@@ -25,8 +25,8 @@ bool PoseEstimator::Impl::process(const std::shared_ptr<mrpt::obs::CObservation>
 	if (!obs) return false;
 	const auto odo = std::dynamic_pointer_cast<mrpt::obs::CObservationOdometry>(obs);
 	const auto scan = std::dynamic_pointer_cast<mrpt::obs::CObservation2DRangeScan>(obs);
-	const bool isOdo = odo && (p.odometry_label.empty() || odo->sensorLabel == p.odometry_label);
-	const bool isScan = scan && (p.laser_label.empty() || scan->sensorLabel == p.laser_label);
+	const bool isOdo = odo && p.usesOdometryLabel(odo->sensorLabel);
+	const bool isScan = scan && p.usesLaserLabel(scan->sensorLabel);
 	if ((isOdo || isScan) && obs->timestamp == INVALID_TIMESTAMP)
 		throw std::runtime_error("pose: " + std::string(isOdo ? "odometry" : "laser scan") + " observation '" + obs->sensorLabel + "' has no timestamp");
 	const double t = mrpt::Clock::toDouble(obs->timestamp);

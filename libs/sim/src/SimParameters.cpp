@@ -159,11 +159,8 @@ void GroundTruthParams::saveToConfigFile(mrpt::config::CConfigFileBase& c, const
 void SimParameters::load(const mrpt::config::CConfigFileBase& cfg)
 {
 	const std::vector<std::string> known = {"stereo", "laser", "odometry", "ground_truth", "simulation"};
-	std::vector<std::string> sections;
-	cfg.getAllSections(sections);
-	for (const auto& s : sections)
-		if (!s.empty() && std::find(known.begin(), known.end(), s) == known.end())
-			throwConfigError(s, "*", "unknown section (known: stereo, laser, odometry, ground_truth, simulation)");
+	if (const std::string s = firstUnknownSection(cfg, known); !s.empty())
+		throwConfigError(s, "*", "unknown section (known: stereo, laser, odometry, ground_truth, simulation)");
 	stereo.loadFromConfigFile(cfg, "stereo");
 	laser.loadFromConfigFile(cfg, "laser");
 	odometry.loadFromConfigFile(cfg, "odometry");

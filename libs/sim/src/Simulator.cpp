@@ -29,9 +29,7 @@ namespace lsm::sim
 SimParameters loadSimParameters(const std::string& ini_file)
 {
 	if (!fs::exists(ini_file)) throw std::runtime_error("parameter file '" + ini_file + "' does not exist");
-	const std::string text = readTextFile(ini_file);
-	requireNoDuplicateKeys(text, ini_file);
-	mrpt::config::CConfigFileMemory cfg(text);
+	mrpt::config::CConfigFileMemory cfg(readIniText(ini_file));
 	SimParameters p;
 	try
 	{

@@ -1,5 +1,6 @@
 #pragma once
 /** @file FileUtils.h  Small file helpers: atomic writes, folder creation. */
+#include <filesystem>
 #include <functional>
 #include <string>
 
@@ -18,6 +19,10 @@ void ensureWritableDirectory(const std::string& dir);
 
 /** Reads a whole text file; throws naming the file. */
 std::string readTextFile(const std::string& path);
+
+/** Whether `p` has an image file extension lsm reads or writes (.png, .jpg, .jpeg, .ppm, .pgm,
+ * .bmp, .tif, .tiff; any case). */
+bool hasImageExtension(const std::filesystem::path& p);
 
 /** A shipped default file (e.g. config/build-cs.ini): `compiled` (the source tree's path, compiled
  * into the app) if it exists, else `<exe dir>/../../<relative>` (the source tree beside a build

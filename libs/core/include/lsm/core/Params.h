@@ -36,6 +36,11 @@ std::string lowerAscii(std::string s);
  * sets a key twice in one section: MRPT keeps the last one silently, so an edit near the top of a
  * long file would have no effect. */
 void requireNoDuplicateKeys(const std::string& ini_text, const std::string& file);
+/** The text of the .ini file `path` (readTextFile), checked by requireNoDuplicateKeys. */
+std::string readIniText(const std::string& path);
+/** The first section of `cfg` (compared case-insensitively, as MRPT does) that is neither in
+ * `known` nor starts with one of `prefixes`; "" if there is none. */
+std::string firstUnknownSection(const mrpt::config::CConfigFileBase& cfg, const std::vector<std::string>& known, const std::vector<std::string>& prefixes = {});
 
 }  // namespace lsm
 

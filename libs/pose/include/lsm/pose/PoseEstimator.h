@@ -98,6 +98,9 @@ class PoseEstimator : public mrpt::system::COutputLogger
 		 * throws lsm::ConfigError naming section and key for unknown keys and bad values. */
 		void loadFromConfigFile(const mrpt::config::CConfigFileBase& cfg, const std::string& section) override;
 		void saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const override;
+		/** Whether a 2D scan / an odometry reading with this sensorLabel is a pose source. */
+		bool usesLaserLabel(const std::string& label) const { return laser_label.empty() || label == laser_label; }
+		bool usesOdometryLabel(const std::string& label) const { return odometry_label.empty() || label == odometry_label; }
 		/** The parsed `mode`; throws ConfigError for an unknown one. */
 		PoseMode poseMode() const;
 	};
