@@ -3,6 +3,9 @@
 # map with each method, evaluates against the ground truth with lsm-eval, writes the tables.
 #   scripts/results.sh [OUT_DIR]        (default: results/; methods: LSM_METHODS, default "cs ss md cs+md ss+md")
 # cs and cs+md use config/build-cs.ini, ss and ss+md config/build-ss.ini, md build-cs.ini (--method).
+# Config experiments: LSM_CS_CONFIG / LSM_SS_CONFIG replace those two files, and LSM_NO_DOCS=1 leaves
+# docs/RESULTS.md and docs/figures alone (the tables are then in OUT/maps/<method>/eval.txt), e.g.
+#   LSM_NO_BUILD=1 LSM_NO_DOCS=1 LSM_METHODS=cs LSM_CS_CONFIG=my.ini scripts/results.sh /tmp/exp
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 OUT="${1:-$ROOT/results}"
@@ -22,13 +25,17 @@ for m in "${METHODS[@]}"; do
   args=()
   for s in "${SCENES[@]}"; do
     echo "results: building $s with $m"
-    case "$m" in ss|ss+md) cfg="$ROOT/config/build-ss.ini" ;; *) cfg="$ROOT/config/build-cs.ini" ;; esac
+    case "$m" in ss|ss+md) cfg="${LSM_SS_CONFIG:-$ROOT/config/build-ss.ini}" ;; *) cfg="${LSM_CS_CONFIG:-$ROOT/config/build-cs.ini}" ;; esac
     "$BIN/lsm-build" --rawlog "$OUT/sim/$s/$s.rawlog" --config "$cfg" --method "$m" --out "$OUT/maps/$m/$s" \
       --gt "$OUT/sim/$s/gt" --quiet > "$OUT/maps/$m/$s.log" 2>&1 || { echo "results: lsm-build failed on $s, see $OUT/maps/$m/$s.log"; exit 1; }
     args+=(--gt "$OUT/sim/$s/gt" --map "$OUT/maps/$m/$s" --name "$s")
   done
   "$BIN/lsm-eval" cells "${args[@]}" --json "$OUT/maps/$m/eval.json" > "$OUT/maps/$m/eval.txt"
 done
+if [ -n "${LSM_NO_DOCS:-}" ]; then
+  for m in "${METHODS[@]}"; do echo "results: $OUT/maps/$m/eval.txt"; done
+  exit 0
+fi
 python3 "$ROOT/docs/make_results.py" "$OUT" "${METHODS[@]}" > "$ROOT/docs/RESULTS.md"
 echo "results: wrote $ROOT/docs/RESULTS.md"
 # One Fig. 5-style figure per scene (ground truth beside SS+MD and CS+MD) into docs/figures/.
