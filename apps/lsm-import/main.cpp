@@ -24,14 +24,14 @@ int main(int argc, char** argv)
 		TCLAP::ValueArg<std::string> times("t", "times", "timestamps file, one time [s] per pair (KITTI times.txt)", false, "", "FILE", cmd);
 		TCLAP::ValueArg<std::string> poses("p", "poses", "pose file (TUM or KITTI poses) -> <out stem>.tum beside the rawlog", false, "", "FILE", cmd);
 		std::vector<std::pair<std::string, std::unique_ptr<TCLAP::ValueArg<std::string>>>> keys;  // [import] key, flag
-		for (const auto& [flag, key, help] : std::vector<std::array<std::string, 3>>{
-				 {"fps", "fps", "frame rate without --times [Hz]"}, {"label", "sensor_label", "sensorLabel of the observations"},
-				 {"format", "calib_format", "auto | kitti | middlebury | ros"}, {"kitti-cam", "kitti_left_cam", "KITTI left camera: 0 (grey) or 2 (colour)"},
-				 {"cam-x", "camera_x_m", "left camera x on the robot (forward) [m]"}, {"cam-y", "camera_y_m", "left camera y on the robot (left) [m]"},
-				 {"cam-z", "camera_z_m", "left camera height on the robot [m]"}, {"cam-pitch-deg", "camera_pitch_down_deg", "camera downward pitch [deg]"},
-				 {"cam-yaw-deg", "camera_yaw_deg", "camera yaw on the robot [deg]"}, {"cam-roll-deg", "camera_roll_deg", "camera roll [deg]"},
-				 {"start-time", "start_time", "UNIX time added to relative times [s]"}, {"poses-format", "poses_format", "auto | tum | kitti"}})
-			keys.emplace_back(key, std::make_unique<TCLAP::ValueArg<std::string>>("", flag, help + " ([import] " + key + ")", false, "", "VALUE", cmd));
+		for (const auto& [flag, key, help, type] : std::vector<std::array<std::string, 4>>{
+				 {"fps", "fps", "frame rate without --times [Hz]", "HZ"}, {"label", "sensor_label", "sensorLabel of the observations", "LABEL"},
+				 {"format", "calib_format", "auto | kitti | middlebury | ros", "FORMAT"}, {"kitti-cam", "kitti_left_cam", "KITTI left camera: 0 (grey) or 2 (colour)", "0|2"},
+				 {"cam-x", "camera_x_m", "left camera x on the robot (forward) [m]", "M"}, {"cam-y", "camera_y_m", "left camera y on the robot (left) [m]", "M"},
+				 {"cam-z", "camera_z_m", "left camera height on the robot [m]", "M"}, {"cam-pitch-deg", "camera_pitch_down_deg", "camera downward pitch [deg]", "DEG"},
+				 {"cam-yaw-deg", "camera_yaw_deg", "camera yaw on the robot [deg]", "DEG"}, {"cam-roll-deg", "camera_roll_deg", "camera roll [deg]", "DEG"},
+				 {"start-time", "start_time", "UNIX time added to relative times [s]", "S"}, {"poses-format", "poses_format", "auto | tum | kitti", "FORMAT"}})
+			keys.emplace_back(key, std::make_unique<TCLAP::ValueArg<std::string>>("", flag, help + " ([import] " + key + ")", false, "", type, cmd));
 		TCLAP::SwitchArg quiet("q", "quiet", "no progress lines", cmd);
 		if (const int rc = lsm::parseCommandLine(cmd, argc, argv, std::cerr); rc >= 0) return rc;  // --help, --version or a usage error (printed)
 		lsm::importer::ImportOptions opt{left.getValue(), right.getValue(), calib.getValue(), calibR.getValue(), out.getValue(), config.getValue(),
