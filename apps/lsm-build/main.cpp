@@ -21,12 +21,14 @@ int main(int argc, char** argv)
 		TCLAP::ValueArg<std::string> gt("g", "gt", "ground-truth folder (lsm-sim's gt/): prints Table II", false, "", "DIR", cmd);
 		TCLAP::ValueArg<std::string> frames("f", "frames", "stereo frames A:B to process (B exclusive)", false, "", "A:B", cmd);
 		TCLAP::ValueArg<std::string> method("m", "method", "method (overrides [build] method): cs | ss | md | cs+md | ss+md", false, "", "NAME", cmd);
+		TCLAP::MultiArg<std::string> set("s", "set", "override a config value: SECTION/KEY=VALUE (repeatable; the section must be in the config)", false, "S/K=V", cmd);
 		TCLAP::SwitchArg overlays("", "overlays", "write per-frame label overlays into <out>/overlays/", cmd);
 		TCLAP::SwitchArg quiet("q", "quiet", "no progress lines", cmd);
 		if (const int rc = lsm::parseCommandLine(cmd, argc, argv, std::cerr); rc >= 0) return rc;  // --help, --version or a usage error (printed)
-		return lsm::pipeline::runBuildApp({rawlog.getValue(), config.getValue(), out.getValue(), gt.getValue(), frames.getValue(), method.getValue(),
-										   overlays.getValue(), quiet.getValue()},
-										  std::cout, std::cerr);
+		lsm::pipeline::BuildOptions opt{rawlog.getValue(), config.getValue(), out.getValue(), gt.getValue(), frames.getValue(), method.getValue(),
+										overlays.getValue(), quiet.getValue(), {}};
+		for (const auto& s : set.getValue()) opt.overrides.push_back(lsm::parseConfigOverride(s));
+		return lsm::pipeline::runBuildApp(opt, std::cout, std::cerr);
 	}
 	catch (const std::exception& e)
 	{

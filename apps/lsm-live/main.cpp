@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "lsm/core/CommandLine.h"
+#include "lsm/core/Params.h"
 #include "lsm/core/ErrorText.h"
 #include "LiveView.h"
 #include "lsm/live/LiveApp.h"
@@ -24,7 +25,7 @@ int main(int argc, char** argv)
 		TCLAP::ValueArg<std::string> out("o", "out", "output folder (the map files of lsm-build, written every [live] save_every_s and at the end)", true, "", "DIR", cmd);
 		TCLAP::ValueArg<std::string> record("", "record", "also record every received observation to this rawlog", false, "", "FILE", cmd);
 		TCLAP::ValueArg<double> duration("d", "duration", "stop after this many seconds (0 = until Ctrl+C or the sensors end)", false, 0, "S", cmd);
-		TCLAP::MultiArg<std::string> set("s", "set", "override a key: section.key=value (repeatable)", false, "S.K=V", cmd);
+		TCLAP::MultiArg<std::string> set("s", "set", "override a key: SECTION/KEY=VALUE (or SECTION.KEY=VALUE; repeatable)", false, "S/K=V", cmd);
 		TCLAP::SwitchArg headless("", "headless", "no window", cmd);
 		if (const int rc = lsm::parseCommandLine(cmd, argc, argv, std::cerr); rc >= 0) return rc;  // --help, --version or a usage error (printed)
 		if (!(duration.getValue() >= 0))
@@ -34,12 +35,7 @@ int main(int argc, char** argv)
 			throw std::invalid_argument(msg.str());
 		}
 		lsm::live::LiveOptions opt{config.getValue(), out.getValue(), record.getValue(), duration.getValue(), {}};
-		for (const auto& s : set.getValue())
-		{
-			const auto dot = s.find('.'), eq = s.find('=');
-			if (dot == std::string::npos || eq == std::string::npos || eq < dot) throw std::invalid_argument("--set '" + s + "': expected section.key=value");
-			opt.overrides.push_back({s.substr(0, dot), s.substr(dot + 1, eq - dot - 1), s.substr(eq + 1)});
-		}
+		for (const auto& s : set.getValue()) opt.overrides.push_back(lsm::parseConfigOverride(s));
 		std::unique_ptr<lsm::live::LiveView> view;
 		bool show = !headless.getValue();
 		if (show && !std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY"))

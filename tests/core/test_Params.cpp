@@ -104,4 +104,45 @@ TEST(Params, RangeChecksNameTheKey)
 	EXPECT_TRUE(contains(configErrorOf([] { requirePositive("b", "size", 0.0); }), "[b] size"));
 	EXPECT_EQ(configErrorOf([] { requirePositive("b", "size", 1e-9); }), "");
 }
+TEST(Params, ConfigOverridesParseAndApply)
+{
+	const auto a = parseConfigOverride("stereo_cs/min_texture=0.75");
+	EXPECT_EQ(a.section, "stereo_cs");
+	EXPECT_EQ(a.key, "min_texture");
+	EXPECT_EQ(a.value, "0.75");
+	const auto b = parseConfigOverride("live.save_every=1");  // lsm-live's older form
+	EXPECT_EQ(b.section, "live");
+	EXPECT_EQ(b.key, "save_every");
+	EXPECT_EQ(b.value, "1");
+	const auto c = parseConfigOverride("build/stereo_label=");	// empty value: a valid setting
+	EXPECT_EQ(c.key, "stereo_label");
+	EXPECT_EQ(c.value, "");
+	EXPECT_EQ(parseConfigOverride("a/b.c=x=y").key, "b.c");  // the slash wins over a dot; '=' splits once
+	EXPECT_EQ(parseConfigOverride("a/b.c=x=y").value, "x=y");
+	for (const std::string bad : {"min_texture=1", "stereo_cs/min_texture", "/k=1", "s/=1", "=1", ""})
+	{
+		try
+		{
+			parseConfigOverride(bad, "--set");
+			ADD_FAILURE() << "accepted '" << bad << "'";
+		}
+		catch (const std::invalid_argument& e)
+		{
+			EXPECT_TRUE(contains(e.what(), "--set '" + bad + "': expected SECTION/KEY=VALUE")) << e.what();
+		}
+	}
+	mrpt::config::CConfigFileMemory cfg(std::string("[Safety]\nmax_step_m = 0.03\n[build]\nmethod = cs\n"));
+	applyConfigOverrides(cfg, {{"safety", "max_step_m", "0.05"}, {"build", "method", "ss"}, {"build", "method", "cs+md"}}, "config 'f.ini'");
+	EXPECT_DOUBLE_EQ(cfg.read_double("safety", "max_step_m", 0), 0.05);  // sections compared case-insensitively
+	EXPECT_EQ(cfg.read_string("build", "method", ""), "cs+md");  // in order: the last one wins
+	try
+	{
+		applyConfigOverrides(cfg, {{"safty", "max_step_m", "0.5"}}, "config 'f.ini'");
+		FAIL() << "a section the config lacks was accepted";
+	}
+	catch (const std::runtime_error& e)
+	{
+		EXPECT_TRUE(contains(e.what(), "--set safty/max_step_m=0.5: no section [safty] in config 'f.ini'")) << e.what();
+	}
+}
 }  // namespace lsm

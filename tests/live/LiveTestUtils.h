@@ -14,7 +14,7 @@ inline std::string replayIni() { return std::string(LSM_SOURCE_DIR) + "/config/l
 
 /** Overrides of config/live-replay.ini replaying `camera_rawlog` and `rawlog` (laser,
  * odometry) at `speed` x real time (the simulated camera runs at 15 Hz). */
-inline std::vector<std::array<std::string, 3>> replayOverrides(const std::string& camera_rawlog, const std::string& rawlog, double speed)
+inline std::vector<lsm::ConfigOverride> replayOverrides(const std::string& camera_rawlog, const std::string& rawlog, double speed)
 {
 	registerAllClasses_lsm_live();
 	return {{"CAMERA", "rawlog_file", camera_rawlog},

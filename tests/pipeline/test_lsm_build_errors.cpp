@@ -408,6 +408,36 @@ TEST_F(LsmBuildConfigErrors, BadMethodFlagNamesTheFlag)
 	EXPECT_FALSE(fs::exists(path("out")));
 }
 
+TEST_F(LsmBuildConfigErrors, SetOverridesAConfigValue)
+{
+	// 10 stereo frames; the override stops after 3, and --frames still has the last word.
+	const auto r = run("-q -r '" + raw_ + "' -o '" + path("out") + "' --set build/last_frame=3 -s safety/max_step_m=0.04");
+	ASSERT_EQ(r.exit_code, 0) << r.all();
+	const auto j = readJson(path("out/report.json"));
+	EXPECT_EQ(j["frames_processed"].get<int>(), 3);
+	const mrpt::config::CConfigFileMemory used(j["config"].get<std::string>());	 // the configuration the run used
+	EXPECT_DOUBLE_EQ(used.read_double("safety", "max_step_m", 0), 0.04);
+	const auto r2 = run("-q -r '" + raw_ + "' -o '" + path("out2") + "' --set build/last_frame=3 --frames 0:5");
+	ASSERT_EQ(r2.exit_code, 0) << r2.all();
+	EXPECT_EQ(readJson(path("out2/report.json"))["frames_processed"].get<int>(), 5);
+}
+
+TEST_F(LsmBuildConfigErrors, BadSetNamesTheOverride)
+{
+	const auto r = run("-q -r '" + raw_ + "' -o '" + path("out") + "' --set safty/max_step_m=0.5");
+	EXPECT_EQ(r.exit_code, 1) << r.all();
+	expectNamed(r, {"lsm-build: error:", "--set safty/max_step_m=0.5: no section [safty]", fs::path(shippedConfig()).filename().string()});
+	EXPECT_FALSE(fs::exists(path("out")));
+	const auto r2 = run("-q -r '" + raw_ + "' -o '" + path("out") + "' --set safety/max_stepp_m=0.5");
+	EXPECT_EQ(r2.exit_code, 1) << r2.all();
+	expectNamed(r2, {"lsm-build: error:", "[safety] max_stepp_m: unknown key"});
+	EXPECT_FALSE(fs::exists(path("out")));
+	const auto r3 = run("-q -r '" + raw_ + "' -o '" + path("out") + "' --set max_step_m=0.5");
+	EXPECT_EQ(r3.exit_code, 1) << r3.all();
+	expectNamed(r3, {"lsm-build: error:", "--set 'max_step_m=0.5': expected SECTION/KEY=VALUE"});
+	EXPECT_FALSE(fs::exists(path("out")));
+}
+
 TEST_F(LsmBuildConfigErrors, MissingRequiredFlags)
 {
 	const auto r = run("-q -o '" + path("out") + "'");	// no --rawlog

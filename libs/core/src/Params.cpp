@@ -6,6 +6,7 @@
 #include <cctype>
 #include <map>
 #include <sstream>
+#include <stdexcept>
 
 #include "lsm/core/FileUtils.h"
 
@@ -160,4 +161,28 @@ void loadValue(const mrpt::config::CConfigFileBase& cfg, const std::string& sect
 	std::string s;
 	if (rawValue(cfg, section, key, s)) var = s;
 }
+ConfigOverride parseConfigOverride(const std::string& text, const std::string& flag)
+{
+	const auto eq = text.find('=');
+	const std::string lhs = text.substr(0, eq);
+	auto sep = lhs.find('/');
+	if (sep == std::string::npos) sep = lhs.find('.');
+	if (eq == std::string::npos || sep == std::string::npos || sep == 0 || sep + 1 >= lhs.size())
+		throw std::invalid_argument(flag + " '" + text + "': expected SECTION/KEY=VALUE");
+	return {lhs.substr(0, sep), lhs.substr(sep + 1), text.substr(eq + 1)};
+}
+
+void applyConfigOverrides(mrpt::config::CConfigFileBase& cfg, const std::vector<ConfigOverride>& overrides, const std::string& where, const std::string& flag)
+{
+	std::vector<std::string> known;
+	cfg.getAllSections(known);
+	for (auto& k : known) k = lowerAscii(k);
+	for (const auto& o : overrides)
+	{
+		if (std::find(known.begin(), known.end(), lowerAscii(o.section)) == known.end())
+			throw std::runtime_error(flag + " " + o.text() + ": no section [" + o.section + "] in " + where);
+		cfg.write(o.section, o.key, o.value);
+	}
+}
+
 }  // namespace lsm

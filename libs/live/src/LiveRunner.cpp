@@ -46,13 +46,13 @@ void LiveRunner::Parameters::saveToConfigFile(mrpt::config::CConfigFileBase& c, 
 
 namespace
 {
-mrpt::config::CConfigFileMemory mergeConfig(const std::string& ini_path, const std::vector<std::array<std::string, 3>>& overrides, std::string& pipeline_path)
+mrpt::config::CConfigFileMemory mergeConfig(const std::string& ini_path, const std::vector<ConfigOverride>& overrides, std::string& pipeline_path)
 {
 	if (!fs::exists(ini_path)) throw std::runtime_error("config file '" + ini_path + "' does not exist");
 	const mrpt::config::CConfigFileMemory live(readIniText(ini_path));
 	std::string pipe = live.read_string("live", "pipeline_config", "");
 	for (const auto& o : overrides)
-		if (o[0] == "live" && o[1] == "pipeline_config") pipe = o[2];
+		if (lowerAscii(o.section) == "live" && lowerAscii(o.key) == "pipeline_config") pipe = o.value;
 	mrpt::config::CConfigFileMemory cfg;
 	if (!pipe.empty())
 	{
@@ -67,23 +67,12 @@ mrpt::config::CConfigFileMemory mergeConfig(const std::string& ini_path, const s
 		live.getAllKeys(sec, keys);
 		for (const auto& k : keys) cfg.write(sec, k, live.read_string(sec, k, ""));
 	}
-	std::vector<std::string> known;
-	cfg.getAllSections(known);
-	const auto lower = lowerAscii;
-	for (auto& k : known) k = lower(k);	 // MRPT's .ini names are case-insensitive
-	for (const auto& o : overrides)
-	{
-		// A misspelt section would be written and never read.
-		if (std::find(known.begin(), known.end(), lower(o[0])) == known.end())
-			throw std::runtime_error("--set " + o[0] + "." + o[1] + "=" + o[2] + ": no section [" + o[0] + "] in '" + ini_path + "'" +
-									 (pipeline_path.empty() ? std::string() : " or its pipeline_config '" + pipeline_path + "'"));
-		cfg.write(o[0], o[1], o[2]);
-	}
+	applyConfigOverrides(cfg, overrides, "'" + ini_path + "'" + (pipeline_path.empty() ? std::string() : " or its pipeline_config '" + pipeline_path + "'"));
 	return mrpt::config::CConfigFileMemory(cfg.getContent());  // re-parse: trims MRPT's padded keys
 }
 }  // namespace
 
-LiveRunner::LiveRunner(const std::string& ini_path, const std::vector<std::array<std::string, 3>>& overrides) : impl_(std::make_unique<Impl>())
+LiveRunner::LiveRunner(const std::string& ini_path, const std::vector<ConfigOverride>& overrides) : impl_(std::make_unique<Impl>())
 {
 	std::string pipeline_path;
 	cfg_ = mergeConfig(ini_path, overrides, pipeline_path);

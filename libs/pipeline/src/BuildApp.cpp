@@ -123,6 +123,7 @@ mrpt::config::CConfigFileMemory loadConfig(const BuildOptions& opt)
 	if (!fs::exists(opt.config)) throw std::runtime_error("config file '" + opt.config + "' does not exist");
 	mrpt::config::CConfigFileMemory cfg(readIniText(opt.config));
 	checkSections(cfg, opt.config);
+	applyConfigOverrides(cfg, opt.overrides, "config '" + opt.config + "'");
 	if (!opt.frames.empty())
 	{
 		int a = 0, b = -1;

@@ -42,6 +42,23 @@ std::string readIniText(const std::string& path);
  * `known` nor starts with one of `prefixes`; "" if there is none. */
 std::string firstUnknownSection(const mrpt::config::CConfigFileBase& cfg, const std::vector<std::string>& known, const std::vector<std::string>& prefixes = {});
 
+/** One command-line override of an .ini value: SECTION/KEY=VALUE (SECTION.KEY=VALUE is accepted
+ * too; the value may be empty). */
+struct ConfigOverride
+{
+	std::string section, key, value;
+	std::string text() const { return section + "/" + key + "=" + value; }
+};
+/** Parses one override; throws std::invalid_argument quoting it after `flag` when it is not of
+ * that form. */
+ConfigOverride parseConfigOverride(const std::string& text, const std::string& flag = "--set");
+/** Writes the overrides into `cfg`, in order. A section `cfg` lacks (compared case-insensitively)
+ * is an error naming the override and `where` (the configuration's file or files): a misspelt
+ * section would be written and never read. Keys are written as given; a misspelt key is then
+ * reported by the section's own loader (requireKnownKeys). */
+void applyConfigOverrides(mrpt::config::CConfigFileBase& cfg, const std::vector<ConfigOverride>& overrides, const std::string& where,
+						  const std::string& flag = "--set");
+
 }  // namespace lsm
 
 namespace lsm

@@ -17,7 +17,7 @@ struct LiveOptions
 	std::string out_dir;  //!< DESIGN §2 outputs (written periodically and at the end)
 	std::string record;	 //!< optional rawlog recording every received observation
 	double duration_s = 0;	//!< 0 = until a signal or every sensor has ended
-	std::vector<std::array<std::string, 3>> overrides;	//!< {section, key, value}
+	std::vector<ConfigOverride> overrides;	//!< --set SECTION/KEY=VALUE, in order
 };
 
 /** Runs; returns 0 on success. Throws naming file, section or key for bad configuration. */

@@ -29,6 +29,7 @@
 #include <string>
 #include <vector>
 
+#include "lsm/core/Params.h"
 #include "lsm/pipeline/MapBuilder.h"
 
 namespace lsm::live
@@ -72,7 +73,7 @@ class LiveRunner
 	/** Loads the live .ini (and its pipeline_config) with `overrides` {section, key, value}
 	 * applied; creates the pipeline and every sensor (not started). Throws naming file, section or
 	 * key. */
-	LiveRunner(const std::string& ini_path, const std::vector<std::array<std::string, 3>>& overrides = {});
+	LiveRunner(const std::string& ini_path, const std::vector<ConfigOverride>& overrides = {});
 	~LiveRunner();
 
 	void setOutputDir(const std::string& dir) { out_dir_ = dir; }

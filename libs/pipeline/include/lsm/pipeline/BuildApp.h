@@ -5,6 +5,9 @@
  */
 #include <iosfwd>
 #include <string>
+#include <vector>
+
+#include "lsm/core/Params.h"
 
 namespace lsm::pipeline
 {
@@ -16,6 +19,9 @@ struct BuildOptions
 	std::string method;	 //!< overrides [build] method when not empty
 	bool overlays = false;
 	bool quiet = false;
+	/** --set SECTION/KEY=VALUE, applied in order after the config is read (then --frames and
+	 * --method); each section must exist in the config, keys are checked by their sections. */
+	std::vector<ConfigOverride> overrides;
 };
 
 /** Parses "A:B" into first and last (exclusive, -1 = end); throws std::invalid_argument naming
