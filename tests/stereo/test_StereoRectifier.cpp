@@ -182,6 +182,52 @@ TEST(StereoRectifier, RectifiesRotatedPairAndRecoversThePlane)
 	EXPECT_NEAR(median(zLeft) - median(zRight), 0.0, 0.02);
 }
 
+TEST(StereoRectifier, WidePairsAreScaledDownWithTheirIntrinsics)
+{
+	const auto obs = makeObservation(rectifiedRight());
+	StereoRectifier::Parameters p;
+	p.max_width_px = kW;  // not wider: used as it is
+	EXPECT_EQ(StereoRectifier(p).prepare(obs).scale, 1.0);
+	p.max_width_px = kW / 2;
+	const auto pair = StereoRectifier(p).prepare(obs);
+	ASSERT_EQ(pair.left.size(), cv::Size(kW / 2, kH / 2));
+	ASSERT_EQ(pair.right.size(), cv::Size(kW / 2, kH / 2));
+	EXPECT_DOUBLE_EQ(pair.scale, 0.5);
+	// By hand: f / 2 = 150; pixel centres scale about the image corner, (159.5 + 0.5) / 2 - 0.5 = 79.5
+	EXPECT_EQ(pair.rig.width, kW / 2);
+	EXPECT_EQ(pair.rig.height, kH / 2);
+	EXPECT_DOUBLE_EQ(pair.rig.fx, 150.0);
+	EXPECT_DOUBLE_EQ(pair.rig.fy, 150.0);
+	EXPECT_DOUBLE_EQ(pair.rig.cx, 79.5);
+	EXPECT_DOUBLE_EQ(pair.rig.cy, 59.5);
+	EXPECT_NEAR(pair.rig.baseline_m, kBaseline, 1e-12);
+	// The halved pair still measures the plane: z = 2.5 m, disparity f * B / z = 7.2 px at 150 px.
+	CorrelationStereo::Parameters cp;
+	cp.num_disparities = 16;
+	CorrelationStereo cs(CorrelationStereo::Matcher::SGBM, cp);
+	cv::Mat d;
+	cs.compute(pair.left, pair.right, d);
+	StereoPoints pts;
+	DisparityToPoints().compute(d, pair.rig, pair.rig.T_robot_cam, pts);
+	ASSERT_GT(pts.size(), static_cast<size_t>(0.5 * pair.left.total()));
+	std::vector<double> z;
+	for (const auto& q : pts.points)
+	{
+		double x, y, zc;
+		robotCamera().inverseComposePoint(q.x, q.y, q.z, x, y, zc);
+		z.push_back(zc);
+	}
+	std::nth_element(z.begin(), z.begin() + z.size() / 2, z.end());
+	EXPECT_NEAR(z[z.size() / 2], kPlaneZ, 0.1);
+	// Odd sizes keep the aspect ratio (rounded) and scale each axis by its own factor.
+	p.max_width_px = 100;
+	const auto odd = StereoRectifier(p).prepare(obs);
+	ASSERT_EQ(odd.left.size(), cv::Size(100, 75));
+	EXPECT_DOUBLE_EQ(odd.rig.fx, kF * 100.0 / kW);
+	EXPECT_DOUBLE_EQ(odd.rig.fy, kF * 75.0 / kH);
+	EXPECT_DOUBLE_EQ(odd.rig.cy, (119.5 + 0.5) * 75.0 / kH - 0.5);
+}
+
 TEST(StereoRectifier, MapsAreBuiltOncePerCalibration)
 {
 	StereoRectifier rect;
@@ -225,6 +271,10 @@ TEST(StereoRectifierParameters, LoadAndValidate)
 	EXPECT_DOUBLE_EQ(p.alpha, 0.5);
 	EXPECT_THROW(p.loadFromConfigFile(mrpt::config::CConfigFileMemory(std::string("[r]\nalpha = 2\n")), "r"), ConfigError);
 	EXPECT_THROW(p.loadFromConfigFile(mrpt::config::CConfigFileMemory(std::string("[r]\nalfa = 0\n")), "r"), ConfigError);
+	StereoRectifier::Parameters q;
+	q.loadFromConfigFile(mrpt::config::CConfigFileMemory(std::string("[r]\nmax_width_px = 640\n")), "r");
+	EXPECT_EQ(q.max_width_px, 640);
+	EXPECT_THROW(q.loadFromConfigFile(mrpt::config::CConfigFileMemory(std::string("[r]\nmax_width_px = -1\n")), "r"), ConfigError);
 }
 
 }  // namespace lsm::stereo

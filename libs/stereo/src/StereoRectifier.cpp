@@ -1,5 +1,7 @@
 #include "lsm/stereo/StereoRectifier.h"
 
+#include <opencv2/imgproc.hpp>
+
 #include <mrpt/config/CConfigFileBase.h>
 #include <mrpt/img/CImage.h>
 #include <mrpt/obs/CObservationStereoImages.h>
@@ -9,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
 #include "lsm/core/Params.h"
@@ -121,10 +124,11 @@ struct StereoRectifier::Impl
 
 void StereoRectifier::Parameters::loadFromConfigFile(const mrpt::config::CConfigFileBase& cfg, const std::string& section)
 {
-	requireKnownKeys(cfg, section, {"alpha", "rectified_tol_px", "rectified_tol_deg"});
+	requireKnownKeys(cfg, section, {"alpha", "rectified_tol_px", "rectified_tol_deg", "max_width_px"});
 	LSM_LOAD_PARAM(alpha);
 	LSM_LOAD_PARAM(rectified_tol_px);
 	LSM_LOAD_PARAM(rectified_tol_deg);
+	LSM_LOAD_PARAM(max_width_px);
 	validate(section);
 }
 
@@ -133,6 +137,7 @@ void StereoRectifier::Parameters::saveToConfigFile(mrpt::config::CConfigFileBase
 	MRPT_SAVE_CONFIG_VAR_COMMENT(alpha, "rectification zoom: 0 = only valid pixels, 1 = all source pixels, -1 = OpenCV's choice");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(rectified_tol_px, "intrinsics equal within this to count as rectified [px]");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(rectified_tol_deg, "right-camera rotation within this to count as rectified [deg]");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(max_width_px, "wider pairs are scaled down to this width (intrinsics with them) [px]; 0 = never");
 }
 
 void StereoRectifier::Parameters::validate(const std::string& section) const
@@ -140,6 +145,7 @@ void StereoRectifier::Parameters::validate(const std::string& section) const
 	requireInRange(section, "alpha", alpha, -1, 1);
 	requireInRange(section, "rectified_tol_px", rectified_tol_px, 1e-12, 10);
 	requireInRange(section, "rectified_tol_deg", rectified_tol_deg, 1e-12, 10);
+	requireInRange(section, "max_width_px", max_width_px, 0, 100000);
 }
 
 StereoRectifier::StereoRectifier() : StereoRectifier(Parameters()) {}
@@ -190,6 +196,30 @@ bool StereoRectifier::isRectified(const mrpt::obs::CObservationStereoImages& obs
 }
 
 RectifiedStereoPair StereoRectifier::prepare(const mrpt::obs::CObservationStereoImages& obs)
+{
+	RectifiedStereoPair out = rectify(obs);
+	if (p_.max_width_px > 0 && out.left.cols > p_.max_width_px) scaleDown(out, p_.max_width_px);
+	return out;
+}
+
+void StereoRectifier::scaleDown(RectifiedStereoPair& pair, int width)
+{
+	const double s = static_cast<double>(width) / pair.left.cols;
+	const cv::Size size(width, std::max(1, static_cast<int>(std::lround(pair.left.rows * s))));
+	// per-axis factors of the actual sizes; pixel centres: x' + 0.5 = (x + 0.5) * s
+	const double sx = static_cast<double>(size.width) / pair.left.cols, sy = static_cast<double>(size.height) / pair.left.rows;
+	cv::Mat l, r;
+	cv::resize(pair.left, l, size, 0, 0, cv::INTER_AREA);
+	cv::resize(pair.right, r, size, 0, 0, cv::INTER_AREA);
+	pair.left = l, pair.right = r;
+	auto& g = pair.rig;
+	g.fx *= sx, g.cx = (g.cx + 0.5) * sx - 0.5;
+	g.fy *= sy, g.cy = (g.cy + 0.5) * sy - 0.5;
+	g.width = size.width, g.height = size.height;
+	pair.scale = s;
+}
+
+RectifiedStereoPair StereoRectifier::rectify(const mrpt::obs::CObservationStereoImages& obs)
 {
 	validate(obs);
 	RectifiedStereoPair out;

@@ -16,6 +16,11 @@
  *    T_robot_cam = cameraPose (+) R1^T, R1 being the rotation OpenCV's stereoRectify applies to the
  *    left camera. (MRPT's in-place CStereoRectifyMap::rectify(obs) composes R1 itself, which is the
  *    inverse rotation, and shares a static buffer between threads; neither is used here.)
+ *  - a pair wider than `max_width_px` (> 0) is then scaled down to that width (cv::INTER_AREA, the
+ *    same factor on both axes) and the rig's intrinsics with it (f * s, (c + 0.5) * s - 0.5):
+ *    the thresholds of the shipped configurations assume a camera of about 640 px, and matching
+ *    time grows with the pixel count (measured on a 1280 x 720 render of the auditorium scene:
+ *    7.8 frames/s at full size).
  *
  * Thread safety: prepare() updates the map cache; use one instance per thread.
  */
@@ -40,6 +45,7 @@ struct RectifiedStereoPair
 	cv::Mat left, right;  //!< 8-bit BGR or grey; share the observation's pixels when it was rectified
 	StereoRig rig;
 	bool rectified_here = false;  //!< true when CStereoRectifyMap was applied
+	double scale = 1.0;	 //!< max_width_px: the factor the pair was scaled by (1 = not scaled)
 };
 
 class StereoRectifier
@@ -51,6 +57,7 @@ class StereoRectifier
 		double alpha = 0.0;	 //!< CStereoRectifyMap zoom: 0 = only valid pixels, 1 = all source pixels, -1 = OpenCV's choice; [-1, 1]
 		double rectified_tol_px = 1e-3;	 //!< intrinsics of both cameras equal within this [px], (0, 10]
 		double rectified_tol_deg = 1e-3;  //!< right-camera rotation and y/z direction within this [deg], (0, 10]
+		int max_width_px = 0;  //!< wider pairs are scaled down to this width, [0, 100000]; 0 = never
 
 		void loadFromConfigFile(const mrpt::config::CConfigFileBase& cfg, const std::string& section) override;
 		void saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const override;
@@ -79,6 +86,9 @@ class StereoRectifier
 	const Parameters& parameters() const { return p_; }
 
    private:
+	RectifiedStereoPair rectify(const mrpt::obs::CObservationStereoImages& obs);
+	/** Scales the pair to `width` (max_width_px) and its rig's intrinsics with it. */
+	static void scaleDown(RectifiedStereoPair& pair, int width);
 	struct Impl;
 	Parameters p_;
 	std::unique_ptr<Impl> impl_;
