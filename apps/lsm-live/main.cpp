@@ -7,8 +7,8 @@
 #include <sstream>
 
 #include "lsm/core/CommandLine.h"
-#include "lsm/core/Params.h"
 #include "lsm/core/ErrorText.h"
+#include "lsm/core/Params.h"
 #include "LiveView.h"
 #include "lsm/live/LiveApp.h"
 #include "lsm/live/register.h"

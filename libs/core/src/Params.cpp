@@ -161,6 +161,7 @@ void loadValue(const mrpt::config::CConfigFileBase& cfg, const std::string& sect
 	std::string s;
 	if (rawValue(cfg, section, key, s)) var = s;
 }
+
 ConfigOverride parseConfigOverride(const std::string& text, const std::string& flag)
 {
 	const auto eq = text.find('=');

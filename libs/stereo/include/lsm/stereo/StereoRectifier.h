@@ -17,10 +17,11 @@
  *    left camera. (MRPT's in-place CStereoRectifyMap::rectify(obs) composes R1 itself, which is the
  *    inverse rotation, and shares a static buffer between threads; neither is used here.)
  *  - a pair wider than `max_width_px` (> 0) is then scaled down to that width (cv::INTER_AREA, the
- *    same factor on both axes) and the rig's intrinsics with it (f * s, (c + 0.5) * s - 0.5):
- *    the thresholds of the shipped configurations assume a camera of about 640 px, and matching
- *    time grows with the pixel count (measured on a 1280 x 720 render of the auditorium scene:
- *    7.8 frames/s at full size).
+ *    same factor on both axes) and the rig's intrinsics with it (f * s, (c + 0.5) * s - 0.5), so
+ *    everything downstream (disparity, points, motion cue, lsm-build's overlays) works at that
+ *    size: camera rate from a high-resolution camera at an accuracy cost (measured on a 1280 x 720
+ *    render of the auditorium scene: 7.8 frames/s at full size, 22.2 at 640 px with more of the
+ *    lower floors missed, docs/RIGS.md).
  *
  * Thread safety: prepare() updates the map cache; use one instance per thread.
  */
