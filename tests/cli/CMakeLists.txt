@@ -24,3 +24,9 @@ set_tests_properties(cli.lsm-sim.bad_value_is_not_a_missing_argument cli.lsm-liv
 add_test(NAME cli.lsm-sim.help_after_a_bad_value_is_a_usage_error
   COMMAND bash -c "\"$0\" -n abc -s scene.yaml -o out --help > /dev/null 2>&1; [ $? -eq 1 ]" $<TARGET_FILE:lsm-sim>)
 set_tests_properties(cli.lsm-sim.help_after_a_bad_value_is_a_usage_error PROPERTIES LABELS cli TIMEOUT 60)
+# Every script of scripts/ and .ci/ parses (the long ones, results.sh, rigs.sh, benchmarks.sh, run
+# only by hand; a syntax slip there would surface after minutes of simulation).
+add_test(NAME cli.scripts_parse
+  COMMAND bash -c "rc=0; for f in \"$0\"/scripts/*.sh \"$0\"/.ci/run; do bash -n \"$f\" || { echo \"syntax error: $f\"; rc=1; }; done; exit $rc"
+          ${CMAKE_SOURCE_DIR})
+set_tests_properties(cli.scripts_parse PROPERTIES LABELS cli TIMEOUT 60)
