@@ -104,6 +104,27 @@ std::string prepareError(const CObservationStereoImages& obs)
 	return "";
 }
 bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+
+/** SGBM on `pair` (num_disparities) reprojected with its rig: each point's (x, z) in the original
+ * left-camera frame (robotCamera()), where the rendered plane is z = kPlaneZ. */
+std::vector<std::pair<double, double>> planePointsXZ(const RectifiedStereoPair& pair, int num_disparities)
+{
+	CorrelationStereo::Parameters p;
+	p.num_disparities = num_disparities;
+	CorrelationStereo cs(CorrelationStereo::Matcher::SGBM, p);
+	cv::Mat d;
+	cs.compute(pair.left, pair.right, d);
+	StereoPoints pts;
+	DisparityToPoints().compute(d, pair.rig, pair.rig.T_robot_cam, pts);
+	std::vector<std::pair<double, double>> xz;
+	for (const auto& q : pts.points)
+	{
+		double x, y, zc;
+		robotCamera().inverseComposePoint(q.x, q.y, q.z, x, y, zc);
+		xz.emplace_back(x, zc);
+	}
+	return xz;
+}
 }  // namespace
 
 TEST(StereoRectifier, RectifiedObservationIsUsedAsIs)
@@ -150,21 +171,12 @@ TEST(StereoRectifier, RectifiesRotatedPairAndRecoversThePlane)
 	EXPECT_GT(pair.rig.fx, 0.5 * kF);
 	EXPECT_NEAR(pair.rig.baseline_m, kBaseline, 1e-9);
 
-	CorrelationStereo::Parameters p;
-	p.num_disparities = 32;
-	CorrelationStereo cs(CorrelationStereo::Matcher::SGBM, p);
-	cv::Mat d;
-	cs.compute(pair.left, pair.right, d);
-	StereoPoints pts;
-	DisparityToPoints().compute(d, pair.rig, pair.rig.T_robot_cam, pts);
-	ASSERT_GT(pts.size(), static_cast<size_t>(0.7 * kW * kH));
+	const auto xz = planePointsXZ(pair, 32);
+	ASSERT_GT(xz.size(), static_cast<size_t>(0.7 * kW * kH));
 	// Back into the original left-camera frame: every point on z = kPlaneZ, left and right alike.
-	const CPose3D T_robot_cam = robotCamera();
 	std::vector<double> z, zLeft, zRight;
-	for (const auto& q : pts.points)
+	for (const auto& [x, zc] : xz)
 	{
-		double x, y, zc;
-		T_robot_cam.inverseComposePoint(q.x, q.y, q.z, x, y, zc);
 		z.push_back(zc);
 		if (x < -0.4) zLeft.push_back(zc);
 		if (x > 0.4) zRight.push_back(zc);
@@ -202,21 +214,10 @@ TEST(StereoRectifier, WidePairsAreScaledDownWithTheirIntrinsics)
 	EXPECT_DOUBLE_EQ(pair.rig.cy, 59.5);
 	EXPECT_NEAR(pair.rig.baseline_m, kBaseline, 1e-12);
 	// The halved pair still measures the plane: z = 2.5 m, disparity f * B / z = 7.2 px at 150 px.
-	CorrelationStereo::Parameters cp;
-	cp.num_disparities = 16;
-	CorrelationStereo cs(CorrelationStereo::Matcher::SGBM, cp);
-	cv::Mat d;
-	cs.compute(pair.left, pair.right, d);
-	StereoPoints pts;
-	DisparityToPoints().compute(d, pair.rig, pair.rig.T_robot_cam, pts);
-	ASSERT_GT(pts.size(), static_cast<size_t>(0.5 * pair.left.total()));
+	const auto xz = planePointsXZ(pair, 16);
+	ASSERT_GT(xz.size(), static_cast<size_t>(0.5 * pair.left.total()));
 	std::vector<double> z;
-	for (const auto& q : pts.points)
-	{
-		double x, y, zc;
-		robotCamera().inverseComposePoint(q.x, q.y, q.z, x, y, zc);
-		z.push_back(zc);
-	}
+	for (const auto& [x, zc] : xz) z.push_back(zc);
 	std::nth_element(z.begin(), z.begin() + z.size() / 2, z.end());
 	EXPECT_NEAR(z[z.size() / 2], kPlaneZ, 0.1);
 	// Odd sizes keep the aspect ratio (rounded) and scale each axis by its own factor.
