@@ -19,9 +19,10 @@ int main(int argc, char** argv)
 		TCLAP::ValueArg<std::string> config("c", "config", "sensor parameters (.ini; default: config/sim.ini of the source tree)", false, lsm::shippedFile(LSM_DEFAULT_SIM_INI, "config/sim.ini"), "FILE", cmd);
 		TCLAP::ValueArg<std::string> out("o", "out", "output folder", true, "", "DIR", cmd);
 		TCLAP::ValueArg<int> frames("n", "frames", "stop after N stereo frames (0 = whole route)", false, 0, "N", cmd);
+		TCLAP::MultiArg<std::string> set("", "set", "override a sensor parameter: SECTION/KEY=VALUE, e.g. stereo/width=1280 (repeatable; the section must be in the config; wins over the scene's sensors block)", false, "S/K=V", cmd);
 		TCLAP::SwitchArg quiet("q", "quiet", "no progress output", cmd);
 		if (const int rc = lsm::parseCommandLine(cmd, argc, argv, std::cerr); rc >= 0) return rc;  // --help, --version or a usage error (printed)
-		return lsm::sim::runSimApp({scene.getValue(), config.getValue(), out.getValue(), frames.getValue(), quiet.getValue()}, std::cout);
+		return lsm::sim::runSimApp({scene.getValue(), config.getValue(), out.getValue(), frames.getValue(), quiet.getValue(), set.getValue()}, std::cout);
 	}
 	catch (const std::exception& e)
 	{

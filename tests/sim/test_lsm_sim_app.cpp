@@ -202,4 +202,21 @@ TEST_F(LsmSimApp, SameSeedSameImagesOtherSeedOtherImages)
 		EXPECT_GT(cv::norm(a, c, cv::NORM_L1), 0.0) << "frame " << i << ": another seed should change the noise";
 	}
 }
+
+TEST_F(LsmSimApp, SetOverridesTheConfigAndTheScenesSensors)
+{
+	// tinyScene() sets the stereo size to 160 x 120; --set has the last word over it and over the
+	// config file, and sim.ini records the values the run used.
+	const std::string out = path("out");
+	const test::RunResult r = runScene(tinyScene(), out, "--frames 2 --set stereo/width=200 --set Laser/rate_hz=30 --set stereo/width=96");
+	ASSERT_EQ(r.exit_code, 0) << r.output;
+	const cv::Mat left = readLeft(out, 0);
+	ASSERT_FALSE(left.empty());
+	EXPECT_EQ(left.cols, 96);  // the last of the two width overrides
+	EXPECT_EQ(left.rows, 120);	// the scene's value, not overridden
+	const SimParameters used = loadSimParameters(out + "/sim.ini");
+	EXPECT_EQ(used.stereo.width, 96);
+	EXPECT_DOUBLE_EQ(used.laser.rate_hz, 30.0);
+	EXPECT_DOUBLE_EQ(used.stereo.hfov_deg, test::shippedParameters().stereo.hfov_deg);
+}
 }  // namespace lsm::sim

@@ -108,6 +108,16 @@ TEST_F(LsmSimErrors, BadIniValueNamesFileSectionAndKey)
 				  {scenePath(), "[laser] rate_hz", "'fast'"});
 }
 
+TEST_F(LsmSimErrors, BadSetNamesTheOverride)
+{
+	const std::string scene = sceneWithObject("{type: box, center: [2, 1], size: [0.5, 0.5, 0.5]}");
+	expectFailure(scene, {"--set sterio/width=96: no section [sterio]", "sim.ini"}, "--frames 1 --set sterio/width=96");
+	expectFailure(scene, {"[stereo] widht", "unknown key"}, "--frames 1 --set stereo/widht=96");
+	expectFailure(scene, {"[stereo] hfov_deg", "170"}, "--frames 1 --set stereo/hfov_deg=170");
+	expectFailure(scene, {"--set 'width=96': expected SECTION/KEY=VALUE"}, "--frames 1 --set width=96");
+	EXPECT_FALSE(std::filesystem::exists(path("out/t.rawlog")));
+}
+
 TEST_F(LsmSimErrors, MissingFilesAreNamed)
 {
 	const test::RunResult r = runSim("--quiet --scene '" + path("nope.yaml") + "' --out '" + path("out") + "'");

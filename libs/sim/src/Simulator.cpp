@@ -26,10 +26,11 @@ using mrpt::poses::CPose3D;
 
 namespace lsm::sim
 {
-SimParameters loadSimParameters(const std::string& ini_file)
+SimParameters loadSimParameters(const std::string& ini_file, const std::vector<ConfigOverride>& overrides)
 {
 	if (!fs::exists(ini_file)) throw std::runtime_error("parameter file '" + ini_file + "' does not exist");
 	mrpt::config::CConfigFileMemory cfg(readIniText(ini_file));
+	applyConfigOverrides(cfg, overrides, "parameter file '" + ini_file + "'");
 	SimParameters p;
 	try
 	{

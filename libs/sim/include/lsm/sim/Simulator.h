@@ -11,7 +11,9 @@
 #include <functional>
 #include <iosfwd>
 #include <string>
+#include <vector>
 
+#include "lsm/core/Params.h"
 #include "lsm/sim/Scene.h"
 #include "lsm/sim/SimParameters.h"
 
@@ -41,7 +43,8 @@ class Simulator
 	SimParameters p_;
 };
 
-/** Loads config/sim.ini-style parameters from a file (throws naming file, section and key). */
-SimParameters loadSimParameters(const std::string& ini_file);
+/** Loads config/sim.ini-style parameters from a file (throws naming file, section and key),
+ * with `overrides` written over the file's values first (a section the file lacks is an error). */
+SimParameters loadSimParameters(const std::string& ini_file, const std::vector<ConfigOverride>& overrides = {});
 
 }  // namespace lsm::sim
