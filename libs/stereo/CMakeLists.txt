@@ -6,6 +6,7 @@ lsm_add_library(stereo
     src/DisparityFilters.cpp
     src/StereoRectifier.cpp
     src/DisparityToPoints.cpp
+    src/GroundCalibration.cpp
     src/GraphSegmenter.cpp
     src/PlaneModels.cpp
     src/AlphaExpansion.cpp

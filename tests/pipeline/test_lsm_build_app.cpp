@@ -364,6 +364,43 @@ TEST_F(LsmBuildApp, StereoJobsAndLookAheadChangeOnlyTheSchedule)
 	EXPECT_GT(labelled, 1000);	// the comparison is over a real map
 }
 
+TEST_F(LsmBuildApp, CameraCalibrationUndoesAWronglyRecordedPitch)
+{
+	// The shipped config measures the mounting on the first 10 frames. The simulated camera is
+	// recorded exactly: the floor agrees within the dead band and nothing is corrected.
+	fullBuild();
+	ASSERT_EQ(full_run_.exit_code, 0) << full_run_.all();
+	const auto base = readJson(fullOut() + "/report.json");
+	const auto& bc = base["camera_calibration"];
+	EXPECT_EQ(bc["frames"].get<int>(), 10);
+	EXPECT_GE(bc["frames_fitted"].get<int>(), 8);
+	EXPECT_FALSE(bc["applied"].get<bool>()) << bc.dump();
+	EXPECT_LT(std::abs(bc["pitch_deg"].get<double>()), 1.0);
+	const double base_tn = base["metrics"]["metrics"]["tn_pct"].get<double>();
+	// Recorded 3 deg more downward than the camera really is: the floor ahead seems to fall away,
+	// so it is labelled BELOW_GROUND. Measured and reported only, the map pays for it...
+	const std::string wrong = "--set stereo_rectify/camera_pitch_offset_deg=3 -g '" + gtDir() + "'";
+	const auto rep = build(wrong + " --set camera_calibration/mode=report", rawlog(), "report");
+	ASSERT_EQ(rep.exit_code, 0) << rep.all();
+	EXPECT_NE(rep.err.find("WARNING: the recorded cameraPose may be off"), std::string::npos) << rep.all();
+	const auto jr = readJson(path("report/report.json"));
+	EXPECT_FALSE(jr["camera_calibration"]["applied"].get<bool>());
+	EXPECT_LT(jr["metrics"]["metrics"]["tn_pct"].get<double>(), base_tn - 20);
+	// ... corrected, the 3 deg are found again (to the stereo's own floor tilt, under 1 deg) and
+	// the map is as good as with the true mounting.
+	const auto cor = build(wrong, rawlog(), "corrected");
+	ASSERT_EQ(cor.exit_code, 0) << cor.all();
+	const auto jc = readJson(path("corrected/report.json"));
+	const auto& c = jc["camera_calibration"];
+	EXPECT_TRUE(c["applied"].get<bool>()) << c.dump();
+	EXPECT_NEAR(c["pitch_deg"].get<double>(), -3.0, 0.8);
+	EXPECT_DOUBLE_EQ(c["correction"]["pitch_deg"].get<double>(), c["pitch_deg"].get<double>());
+	EXPECT_NEAR(c["correction"]["height_m"].get<double>(), 0.0, 0.03);
+	EXPECT_NEAR(jc["metrics"]["metrics"]["tn_pct"].get<double>(), base_tn, 5.0);
+	EXPECT_LE(jc["metrics"]["metrics"]["fn_pct"].get<double>(), base["metrics"]["metrics"]["fn_pct"].get<double>() + 2.0);
+	EXPECT_NE(cor.out.find("camera mounting against the floor"), std::string::npos) << cor.all();
+}
+
 TEST_F(LsmBuildApp, OverlaysArePerProcessedFrame)
 {
 	const int first = 10, last = 20;

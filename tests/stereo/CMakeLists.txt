@@ -1,6 +1,7 @@
 lsm_add_test(test_stereo
   SOURCES
     test_DisparityToPoints.cpp
+    test_GroundCalibration.cpp
     test_StereoParameters.cpp
     test_CorrelationStereo.cpp
     test_StereoRectifier.cpp

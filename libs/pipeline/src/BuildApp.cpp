@@ -25,6 +25,7 @@
 #include "lsm/pipeline/PrefetchingSource.h"
 #include "lsm/pipeline/RawlogSource.h"
 #include "lsm/pose/PoseEstimator.h"
+#include "lsm/stereo/GroundCalibration.h"
 
 namespace fs = std::filesystem;
 
@@ -56,6 +57,19 @@ void parseFrameRange(const std::string& text, int& first, int& last)
 
 namespace
 {
+/** One line on the [camera_calibration] verdict; a warning when the floor disagrees with the
+ * recorded mounting and nothing was corrected. */
+void printCameraCalibration(const stereo::GroundCalibrationResult& c, std::ostream& out, std::ostream& err)
+{
+	std::ostringstream line;
+	line << std::fixed << std::showpos << std::setprecision(2) << "camera mounting against the floor of the first " << std::noshowpos << c.frames << " frames ("
+		 << c.frames_fitted << " fitted): pitch " << std::showpos << c.pitch_deg << " deg, roll " << c.roll_deg << " deg, height " << std::setprecision(3) << c.dz_m
+		 << " m; " << c.reason << " ([camera_calibration] mode " << c.mode << ")";
+	out << "lsm-build: " << line.str() << "\n";
+	if (!c.applied && c.reason.rfind("within the dead band", 0) != 0 && c.frames_fitted > 0)
+		err << "lsm-build: WARNING: the recorded cameraPose may be off: " << line.str() << "\n";
+}
+
 /** The stereo frames, counted up front (images are external, so this is quick) for progress, the
  * frame range and the "no stereo" error; and whether their images are stored externally. */
 struct StereoCount
@@ -107,7 +121,7 @@ SafetyMapData loadGroundTruth(const std::string& dir)
 void checkSections(const mrpt::config::CConfigFileBase& cfg, const std::string& file)
 {
 	std::vector<std::string> known = {"build", "stereo_rectify", "stereo_cs", "stereo_ss", "stereo_points", "safety", "safety_ss",
-									  "motion",	 "pose",		   "pose_degeneracy", "MetricMaps"};
+									  "motion", "pose", "pose_degeneracy", "MetricMaps", "camera_calibration"};
 	const std::string initial = cfg.read_string("stereo_ss", "initial_section", "");
 	if (!initial.empty()) known.push_back(initial);	 // SS's initial matcher may have a section of its own
 	// MRPT's ICP-SLAM and map blocks; stereo_* (other matchers' sections, e.g. for lsm-eval disparity)
@@ -211,6 +225,7 @@ int runBuildApp(const BuildOptions& opt, std::ostream& out, std::ostream& err)
 	}  // the reader thread has stopped: src's truncation state is final
 	if (src.truncated()) err << "lsm-build: WARNING: " << src.problem() << "; processed what was there\n";
 	for (const auto& w : mb.poseEstimator().warnings()) err << "lsm-build: WARNING: " << w << "\n";
+	if (const auto* c = mb.cameraCalibration()) printCameraCalibration(*c, out, err);
 	mb.writeOutputs(opt.out_dir);
 	const BuildReport report(mb, opt, src, frame_error, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
 							 cfg.getContent(), gt ? &*gt : nullptr);

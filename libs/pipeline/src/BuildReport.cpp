@@ -18,6 +18,7 @@
 #include "lsm/pipeline/MapBuilder.h"
 #include "lsm/pipeline/RawlogSource.h"
 #include "lsm/pose/PoseEstimator.h"
+#include "lsm/stereo/GroundCalibration.h"
 #include "lsm/pose/TrajectoryError.h"
 #include "lsm/sim/GroundTruth.h"
 
@@ -222,6 +223,18 @@ BuildReport::BuildReport(const MapBuilder& mb, const BuildOptions& opt, const Ra
 				  {"scans_corridor", ps.scans_corridor},
 				  {"scans_open", ps.scans_open},
 				  {"warnings", mb.poseEstimator().warnings()}};
+	if (const auto* c = mb.cameraCalibration())
+		j_["camera_calibration"] = {{"mode", c->mode},
+									{"frames", c->frames},
+									{"frames_fitted", c->frames_fitted},
+									{"pitch_deg", c->pitch_deg},
+									{"roll_deg", c->roll_deg},
+									{"height_m", c->dz_m},
+									{"pitch_spread_deg", c->pitch_spread_deg},
+									{"roll_spread_deg", c->roll_spread_deg},
+									{"correction", {{"pitch_deg", c->correction_pitch_deg}, {"roll_deg", c->correction_roll_deg}, {"height_m", c->correction_dz_m}}},
+									{"applied", c->applied},
+									{"reason", c->reason}};
 	if (const auto* v = mb.voxelMap()) j_["voxel_map"] = {{"occupied_voxels", v->countOccupied()}, {"memory_bytes", v->memoryBytes()}};
 	if (const auto* e = mb.evidenceMap()) j_["evidence_map"] = {{"occupied_horizontal", e->countOccupied(EvidenceGrid::Horizontal)}, {"occupied_vertical", e->countOccupied(EvidenceGrid::Vertical)}, {"memory_bytes", e->memoryBytes()}};
 	if (const auto* g = mb.motionGrid()) j_["motion_grid"] = {{"frames", g->frames()}, {"occluding_edges", mb.occludingEdges()}};

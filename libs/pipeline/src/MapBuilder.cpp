@@ -5,6 +5,7 @@
 #include <mrpt/obs/CObservationStereoImages.h>
 
 #include <algorithm>
+#include <cmath>
 #include <optional>
 
 #include "MapBuilderImpl.h"
@@ -94,6 +95,17 @@ MapBuilder::MapBuilder(const mrpt::config::CConfigFileBase& cfg) : impl_(std::ma
 		if (uses_ss_ && !w.ss) throwConfigError("stereo_ss", "method", "method " + p_.method + " needs [stereo_ss] method = ss");
 	}
 	last_jobs_.resize(impl_->workers.size());
+	stereo::GroundCalibration::Parameters gp;
+	if (cfg.sectionExists("camera_calibration")) gp.loadFromConfigFile(cfg, "camera_calibration");
+	if (gp.mode != "off")
+	{
+		if (!cfg.sectionExists("stereo_cs"))
+			throwConfigError("camera_calibration", "mode", "mode " + gp.mode + " measures with the correlation matcher of [stereo_cs], which the config lacks");
+		impl_->calib = std::make_unique<Impl::Calibration>();
+		impl_->calib->calibration = stereo::GroundCalibration(gp);
+		impl_->calib->rectifier = stereo::StereoRectifier(rp);
+		impl_->calib->matcher = stereo::createDisparityAlgorithm(cfg, "stereo_cs");
+	}
 	if (uses_md_ || cfg.sectionExists("motion"))
 	{
 		// Validated whenever present (a typo in [motion] is reported with -m cs too).
@@ -159,19 +171,75 @@ void MapBuilder::process(const mrpt::obs::CObservation::Ptr& obs)
 		if (!p_.usesStereoLabel(st->sensorLabel)) return;
 		const int frame = stereo_seen_++;
 		if (!p_.processesFrame(frame)) return;
-		const size_t w = static_cast<size_t>(frame) % last_jobs_.size();
-		const auto prev = last_jobs_[w];
-		last_jobs_[w] = std::async(std::launch::async, [this, st, prev, w] {
-							if (prev.valid()) prev.wait();	// one frame at a time through each rectifier and matcher
-							return prepareFrame(st, w);
-						}).share();
-		pending_.push_back({st, frame, mrpt::Clock::toDouble(st->timestamp), last_jobs_[w]});
+		auto* c = impl_->calib.get();
+		if (c && !c->result)
+		{
+			calibrateWith(st, frame);
+			c->held.emplace_back(st, frame);
+			if (static_cast<int>(c->held.size()) >= c->calibration.parameters().frames) finishCalibration();
+		}
+		else
+			launch(st, frame);
 	}
 	flushPending(false);
 }
 
+void MapBuilder::launch(const std::shared_ptr<mrpt::obs::CObservationStereoImages>& st, int frame)
+{
+	const size_t w = static_cast<size_t>(frame) % last_jobs_.size();
+	const auto prev = last_jobs_[w];
+	last_jobs_[w] = std::async(std::launch::async, [this, st, prev, w] {
+						if (prev.valid()) prev.wait();	// one frame at a time through each rectifier and matcher
+						return prepareFrame(st, w);
+					}).share();
+	pending_.push_back({st, frame, mrpt::Clock::toDouble(st->timestamp), last_jobs_[w]});
+}
+
+void MapBuilder::calibrateWith(const std::shared_ptr<mrpt::obs::CObservationStereoImages>& st, int frame)
+{
+	auto& c = *impl_->calib;
+	StageTimer::Scope s(timer_, "camera_calibration");
+	st->imageLeft.forceLoad();
+	if (st->hasImageRight) st->imageRight.forceLoad();
+	try
+	{
+		const stereo::RectifiedStereoPair pair = c.rectifier.prepare(*st);
+		cv::Mat disparity;
+		c.matcher->setRig(pair.rig);
+		c.matcher->compute(pair.left, pair.right, disparity);
+		c.fits.push_back(c.calibration.fitFrame(disparity, pair.rig));
+	}
+	catch (const std::exception&)
+	{
+		// Bad input (a size mismatch, no calibration): no fit from this frame. Its own job meets the
+		// same error when the frame's turn comes, after the frames before it are in the map.
+		(void)frame;
+	}
+	st->imageLeft.unload();	 // external images: loaded again by the frame's own job
+	st->imageRight.unload();
+}
+
+void MapBuilder::finishCalibration()
+{
+	auto& c = *impl_->calib;
+	c.result = c.calibration.combine(c.fits);
+	if (c.result->applied)
+	{
+		constexpr double kDeg = M_PI / 180.0;
+		for (auto& w : impl_->workers) w.rectifier.setMountingCorrection(c.result->correction_pitch_deg * kDeg, c.result->correction_roll_deg * kDeg, c.result->correction_dz_m);
+	}
+	for (const auto& [st, frame] : c.held) launch(st, frame);
+	c.held.clear();
+}
+
+const stereo::GroundCalibrationResult* MapBuilder::cameraCalibration() const
+{
+	return impl_->calib && impl_->calib->result ? &*impl_->calib->result : nullptr;
+}
+
 void MapBuilder::finish()
 {
+	if (impl_->calib && !impl_->calib->result) finishCalibration();	// a run shorter than the calibration's frames
 	pose_->endOfObservations();
 	flushPending(true);
 	if (frame_poses_.empty()) return;

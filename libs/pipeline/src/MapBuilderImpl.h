@@ -3,6 +3,7 @@
 #include <mrpt/maps/CMultiMetricMap.h>
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,7 @@
 #include "lsm/safety/SafetyAnalyzer.h"
 #include "lsm/stereo/DisparityAlgorithm.h"
 #include "lsm/stereo/DisparityToPoints.h"
+#include "lsm/stereo/GroundCalibration.h"
 #include "lsm/stereo/SegmentationStereo.h"
 #include "lsm/stereo/StereoRectifier.h"
 
@@ -46,6 +48,18 @@ struct MapBuilder::Impl
 	safety::ProjectionRules projection;	 //!< ss: the 2008 §VI rules
 	std::unique_ptr<motion::MotionDropOffDetector> md;	//!< md, cs+md, ss+md
 	std::vector<uint8_t> kinds;	 //!< ss: plane kind per 3D point (scratch)
+	/** [camera_calibration] (mode report / correct): the first frames are held, measured with
+	 * their own rectifier and correlation matcher, and released once the verdict is known. */
+	struct Calibration
+	{
+		stereo::GroundCalibration calibration;
+		stereo::StereoRectifier rectifier;
+		std::unique_ptr<stereo::DisparityAlgorithm> matcher;
+		std::vector<stereo::GroundFrameFit> fits;
+		std::vector<std::pair<std::shared_ptr<mrpt::obs::CObservationStereoImages>, int>> held;	 //!< observation, frame index
+		std::optional<stereo::GroundCalibrationResult> result;
+	};
+	std::unique_ptr<Calibration> calib;	 //!< null when mode = off
 };
 
 }  // namespace lsm::pipeline

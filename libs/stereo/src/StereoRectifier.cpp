@@ -124,11 +124,15 @@ struct StereoRectifier::Impl
 
 void StereoRectifier::Parameters::loadFromConfigFile(const mrpt::config::CConfigFileBase& cfg, const std::string& section)
 {
-	requireKnownKeys(cfg, section, {"alpha", "rectified_tol_px", "rectified_tol_deg", "max_width_px"});
+	requireKnownKeys(cfg, section, {"alpha", "rectified_tol_px", "rectified_tol_deg", "max_width_px", "camera_pitch_offset_deg", "camera_roll_offset_deg",
+								  "camera_z_offset_m"});
 	LSM_LOAD_PARAM(alpha);
 	LSM_LOAD_PARAM(rectified_tol_px);
 	LSM_LOAD_PARAM(rectified_tol_deg);
 	LSM_LOAD_PARAM(max_width_px);
+	LSM_LOAD_PARAM(camera_pitch_offset_deg);
+	LSM_LOAD_PARAM(camera_roll_offset_deg);
+	LSM_LOAD_PARAM(camera_z_offset_m);
 	validate(section);
 }
 
@@ -138,6 +142,9 @@ void StereoRectifier::Parameters::saveToConfigFile(mrpt::config::CConfigFileBase
 	MRPT_SAVE_CONFIG_VAR_COMMENT(rectified_tol_px, "intrinsics equal within this to count as rectified [px]");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(rectified_tol_deg, "right-camera rotation within this to count as rectified [deg]");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(max_width_px, "wider pairs are scaled down to this width (intrinsics with them) [px]; 0 = never");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(camera_pitch_offset_deg, "cameraPose correction: more downward pitch [deg]");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(camera_roll_offset_deg, "cameraPose correction: more roll [deg]");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(camera_z_offset_m, "cameraPose correction: camera higher by this [m]");
 }
 
 void StereoRectifier::Parameters::validate(const std::string& section) const
@@ -146,6 +153,9 @@ void StereoRectifier::Parameters::validate(const std::string& section) const
 	requireInRange(section, "rectified_tol_px", rectified_tol_px, 1e-12, 10);
 	requireInRange(section, "rectified_tol_deg", rectified_tol_deg, 1e-12, 10);
 	requireInRange(section, "max_width_px", max_width_px, 0, 100000);
+	requireInRange(section, "camera_pitch_offset_deg", camera_pitch_offset_deg, -30, 30);
+	requireInRange(section, "camera_roll_offset_deg", camera_roll_offset_deg, -30, 30);
+	requireInRange(section, "camera_z_offset_m", camera_z_offset_m, -5, 5);
 }
 
 StereoRectifier::StereoRectifier() : StereoRectifier(Parameters()) {}
@@ -199,6 +209,20 @@ RectifiedStereoPair StereoRectifier::prepare(const mrpt::obs::CObservationStereo
 {
 	RectifiedStereoPair out = rectify(obs);
 	if (p_.max_width_px > 0 && out.left.cols > p_.max_width_px) scaleDown(out, p_.max_width_px);
+	if (p_.camera_pitch_offset_deg != 0 || p_.camera_roll_offset_deg != 0 || p_.camera_z_offset_m != 0)
+		out.rig.T_robot_cam = correctedMounting(out.rig.T_robot_cam, p_.camera_pitch_offset_deg * M_PI / 180, p_.camera_roll_offset_deg * M_PI / 180,
+												p_.camera_z_offset_m);
+	if (correction_.pitch_rad != 0 || correction_.roll_rad != 0 || correction_.dz_m != 0)
+		out.rig.T_robot_cam = correctedMounting(out.rig.T_robot_cam, correction_.pitch_rad, correction_.roll_rad, correction_.dz_m);
+	return out;
+}
+
+mrpt::poses::CPose3D StereoRectifier::correctedMounting(const mrpt::poses::CPose3D& T_robot_cam, double pitch_rad, double roll_rad, double dz_m)
+{
+	const mrpt::poses::CPose3D turn(0, 0, 0, 0, pitch_rad, roll_rad);
+	mrpt::poses::CPose3D out;
+	out.setRotationMatrix(turn.getRotationMatrix() * T_robot_cam.getRotationMatrix());
+	out.x(T_robot_cam.x()), out.y(T_robot_cam.y()), out.z(T_robot_cam.z() + dz_m);
 	return out;
 }
 

@@ -61,6 +61,7 @@ class PoseEstimator;
 }
 namespace lsm::stereo
 {
+struct GroundCalibrationResult;
 struct RectifiedStereoPair;
 struct StereoPoints;
 }
@@ -161,6 +162,9 @@ class MapBuilder
 	double maxDisparityPx() const { return max_disparity_px_; }
 	double nearestDepthM() const { return nearest_depth_m_; }
 	const Parameters& parameters() const { return p_; }
+	/** The [camera_calibration] verdict (the camera's mounting against the floor of the first
+	 * frames); nullptr when the mode is off or before it is made. */
+	const stereo::GroundCalibrationResult* cameraCalibration() const;
 	/** @} */
 
 	/** Writes every file of DESIGN §2 into `dir` (and the last window under dir/local/). */
@@ -176,6 +180,9 @@ class MapBuilder
 		std::shared_future<std::shared_ptr<Prepared>> prepared;	 //!< images, rectification, disparity, done in the background
 	};
 	void flushPending(bool final);
+	void launch(const std::shared_ptr<mrpt::obs::CObservationStereoImages>& st, int frame);  //!< starts its background job, queues it
+	void calibrateWith(const std::shared_ptr<mrpt::obs::CObservationStereoImages>& st, int frame);  //!< one held frame's floor fit
+	void finishCalibration();  //!< verdict, correction of every worker, release of the held frames
 	void processFrame(const Pending& f, const mrpt::poses::CPose3D& T_map_robot);
 	void runSafety(const mrpt::poses::CPose3D& T_map_robot, int frame);
 	std::shared_ptr<Prepared> prepareFrame(const std::shared_ptr<mrpt::obs::CObservationStereoImages>& obs, size_t worker);

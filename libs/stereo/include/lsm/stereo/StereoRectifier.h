@@ -22,6 +22,8 @@
  *    size: camera rate from a high-resolution camera at an accuracy cost (measured on a 1280 x 720
  *    render of the auditorium scene: 7.8 frames/s at full size, 22.2 at 640 px with more of the
  *    lower floors missed, docs/RIGS.md).
+ *  - camera_pitch_offset_deg / camera_roll_offset_deg / camera_z_offset_m (non-zero) correct the
+ *    rig's T_robot_cam: R' = R_y(pitch) R_x(roll) R (robot axes, about the camera centre), z' = z + dz.
  *
  * Thread safety: prepare() updates the map cache; use one instance per thread.
  */
@@ -59,6 +61,12 @@ class StereoRectifier
 		double rectified_tol_px = 1e-3;	 //!< intrinsics of both cameras equal within this [px], (0, 10]
 		double rectified_tol_deg = 1e-3;  //!< right-camera rotation and y/z direction within this [deg], (0, 10]
 		int max_width_px = 0;  //!< wider pairs are scaled down to this width, [0, 100000]; 0 = never
+		/** Correction of the observation's cameraPose (a rig whose recorded mounting is off): the
+		 * camera is turned, about its own centre and the robot's axes, by this much more pitch
+		 * (positive = down) and roll, and raised by camera_z_offset_m. [-30, 30] deg, [-5, 5] m. */
+		double camera_pitch_offset_deg = 0.0;
+		double camera_roll_offset_deg = 0.0;
+		double camera_z_offset_m = 0.0;
 
 		void loadFromConfigFile(const mrpt::config::CConfigFileBase& cfg, const std::string& section) override;
 		void saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const override;
@@ -85,12 +93,22 @@ class StereoRectifier
 	/** How many times rectification maps were built (once per distinct calibration). */
 	int rectifyMapBuilds() const;
 	const Parameters& parameters() const { return p_; }
+	/** T_robot_cam turned by pitch (positive = down) and roll about the robot's y and x axes
+	 * through the camera centre, and raised by dz (the camera_*_offset keys). */
+	static mrpt::poses::CPose3D correctedMounting(const mrpt::poses::CPose3D& T_robot_cam, double pitch_rad, double roll_rad, double dz_m);
+	/** A further correction of the same form, applied after the camera_*_offset keys (e.g. the
+	 * GroundCalibration verdict of the run); zeros = none. */
+	void setMountingCorrection(double pitch_rad, double roll_rad, double dz_m) { correction_ = {pitch_rad, roll_rad, dz_m}; }
 
    private:
 	RectifiedStereoPair rectify(const mrpt::obs::CObservationStereoImages& obs);
 	/** Scales the pair to `width` (max_width_px) and its rig's intrinsics with it. */
 	static void scaleDown(RectifiedStereoPair& pair, int width);
 	struct Impl;
+	struct Correction
+	{
+		double pitch_rad = 0, roll_rad = 0, dz_m = 0;
+	} correction_;
 	Parameters p_;
 	std::unique_ptr<Impl> impl_;
 };
