@@ -1,13 +1,17 @@
 // GroundCalibration: the floor of an analytic disparity map (a camera whose true mounting differs
 // from the recorded one) gives back the difference; obstacles do not move it; the verdict rules on
-// hand-made fits; parameter errors.
+// hand-made fits; parameter errors. CorrelationStereo's up-down check, whose effect on the floor
+// the same fit measures.
 #include <gtest/gtest.h>
 #include <mrpt/config/CConfigFileMemory.h>
 
 #include <cmath>
+#include <iostream>
 
+#include "SsTestScene.h"
 #include "lsm/core/Params.h"
 #include "lsm/core/Trajectory.h"
+#include "lsm/stereo/CorrelationStereo.h"
 #include "lsm/stereo/DisparityAlgorithm.h"
 #include "lsm/stereo/GroundCalibration.h"
 #include "lsm/stereo/StereoRectifier.h"
@@ -227,4 +231,65 @@ TEST(StereoRectifier, MountingOffsetsTurnTheCameraAboutItsCentre)
 	EXPECT_NEAR(std::abs(rolled(2, 0)), std::sin(4 * kDeg), 1e-12);
 }
 
+}  // namespace lsm::stereo
+
+namespace lsm::stereo
+{
+TEST(CorrelationStereoUpDown, TheUpsideDownMatchRemovesOutliersAndKeepsTheFloor)
+{
+	// updown_check matches the pair upside down too and keeps the mean where both agree. On a
+	// rendered two-plane scene with camera noise (std 2 grey levels) on a low-contrast texture:
+	// most of the pixels stay, the outliers (> 1 px from the truth) mostly go, and the floor the
+	// points show stays level. (Its purpose, SGBM's floor tilt on lsm-sim's renders, is measured
+	// in the README: that tilt does not show on this analytic rendering.)
+	auto scene = testdata::renderTwoPlaneScene(640, 480);
+	cv::RNG rng(7);
+	for (cv::Mat* im : {&scene.left, &scene.right})
+	{
+		cv::Mat f, n(im->size(), CV_32FC3);
+		im->convertTo(f, CV_32FC3, 0.3, 90);
+		rng.fill(n, cv::RNG::NORMAL, 0, 2);
+		cv::Mat(f + n).convertTo(*im, CV_8UC3);
+	}
+	auto cp = defaults();
+	cp.max_x_m = scene.wall_x_m - 0.5;	// the floor only
+	const GroundCalibration cal(cp);
+	struct Run
+	{
+		double coverage, bad, pitch_deg;
+	};
+	auto run = [&](bool updown) {
+		CorrelationStereo::Parameters p;
+		p.sgbm_mode = "3way";
+		p.min_texture = 0;
+		p.num_disparities = 128;
+		p.updown_check = updown;
+		CorrelationStereo cs(CorrelationStereo::Matcher::SGBM, p);
+		cv::Mat d;
+		cs.compute(scene.left, scene.right, d);
+		int valid = 0, bad = 0;
+		for (int r = 0; r < d.rows; ++r)
+			for (int c = 0; c < d.cols; ++c)
+				if (d.at<float>(r, c) >= 0)
+				{
+					++valid;
+					bad += std::abs(d.at<float>(r, c) - scene.gt_px.at<float>(r, c)) > 1.0f;
+				}
+		const auto f = cal.fitFrame(d, scene.rig);
+		EXPECT_TRUE(f.ok);
+		const Run out{static_cast<double>(valid) / d.total(), static_cast<double>(bad) / std::max(1, valid), f.pitch_rad / kDeg};
+		std::cout << "[ updown ] " << (updown ? "with" : "without") << ": coverage " << out.coverage << ", bad " << out.bad << ", floor pitch "
+				  << out.pitch_deg << " deg\n";
+		return out;
+	};
+	const auto truth = cal.fitFrame(scene.gt_px, scene.rig);
+	ASSERT_TRUE(truth.ok);
+	ASSERT_NEAR(truth.pitch_rad / kDeg, 0.0, 0.01);	 // the rendering's floor is level
+	const Run plain = run(false), updown = run(true);
+	ASSERT_GT(plain.bad, 0.01);	 // there are outliers to remove
+	EXPECT_LT(updown.bad, 0.5 * plain.bad);
+	EXPECT_GT(updown.coverage, 0.9 * plain.coverage);
+	EXPECT_NEAR(updown.pitch_deg, 0.0, 0.2);
+	EXPECT_NEAR(plain.pitch_deg, 0.0, 0.2);
+}
 }  // namespace lsm::stereo

@@ -127,6 +127,7 @@ void CorrelationStereo::computeFixedPoint(const cv::Mat& left, const cv::Mat& ri
 	checkInputs(left, right, p_.min_disparity + p_.num_disparities + p_.blockSize(matcher_));
 	makeMatcherInputs(left, right);
 	match(in_left_, in_right_, p_.pad_left_border, disparity16);
+	if (p_.updown_check) applyUpDownCheck(disparity16);
 	if (p_.lr_check == "full") applyLeftRightCheck(disparity16);
 	if (p_.min_texture > 0) detail::textureFilter(grey_left_, p_.blockSize(matcher_), p_.min_texture, disparity16, invalidFixedPoint());
 	if (p_.min_correlation != 0)
@@ -192,6 +193,30 @@ void CorrelationStereo::applyLeftRightCheck(cv::Mat& disparity16)
 	cv::flip(mirrored, disp_right_, 1);
 	const auto min16 = static_cast<int16_t>(p_.min_disparity * 16);
 	detail::leftRightCheck(disparity16, disp_right_, static_cast<int>(std::lround(16 * p_.lr_max_diff_px)), min16, invalidFixedPoint());
+}
+
+void CorrelationStereo::applyUpDownCheck(cv::Mat& disparity16)
+{
+	cv::flip(in_left_, flip_left_, 0);
+	cv::flip(in_right_, flip_right_, 0);
+	cv::Mat flipped;
+	match(flip_left_, flip_right_, p_.pad_left_border, flipped);
+	cv::flip(flipped, disp_updown_, 0);
+	const int16_t invalid = invalidFixedPoint(), min16 = static_cast<int16_t>(p_.min_disparity * 16);
+	const int tol = static_cast<int>(std::lround(16 * p_.updown_max_diff_px));
+	for (int r = 0; r < disparity16.rows; ++r)
+	{
+		int16_t* a = disparity16.ptr<int16_t>(r);
+		const int16_t* b = disp_updown_.ptr<int16_t>(r);
+		for (int c = 0; c < disparity16.cols; ++c)
+		{
+			if (a[c] < min16) continue;	 // already invalid
+			if (b[c] < min16 || std::abs(a[c] - b[c]) > tol)
+				a[c] = invalid;
+			else
+				a[c] = static_cast<int16_t>((a[c] + b[c] + 1) >> 1);
+		}
+	}
 }
 
 void CorrelationStereo::applyMultiscaleFill(const cv::Mat& left, const cv::Mat& right, cv::Mat& disparity16)

@@ -93,6 +93,13 @@ class CorrelationStereo : public DisparityAlgorithm
 		double speckle_range_px = 1.0;	//!< disparity step that separates speckle regions [px], [0, 64]
 		bool multiscale = false;  //!< fill invalid pixels from a half-resolution match
 		bool pad_left_border = false;  //!< also match the leftmost min_disparity + num_disparities columns (step 1)
+		/** Step 1b: also match the upside-down pair and keep the mean of the two where they agree
+		 * within updown_max_diff_px (else invalid). SGBM's 3-way and 5-path modes aggregate costs
+		 * along paths from above only; their smoothness then tilts a floor (measured on lsm-sim
+		 * renders, 1-4 m ahead: -0.5 to -1.3 deg for 3way, -1.8 to -2.7 for sgbm), the flipped
+		 * pair tilts it the other way by as much. Twice the matching time. */
+		bool updown_check = false;
+		double updown_max_diff_px = 1.0;  //!< [0, 16]
 		/** @} */
 		/** @name StereoBM only @{ */
 		int bm_block_size = 11;	 //!< matching window [px], odd, [5, 51]
@@ -152,7 +159,8 @@ class CorrelationStereo : public DisparityAlgorithm
 	int configured_num_disparities_ = 0;  //!< num_disparities of the parameters (setRig only widens)
 	cv::Ptr<cv::StereoMatcher> stereo_;
 	std::unique_ptr<CorrelationStereo> coarse_;	 //!< half-resolution level (multiscale)
-	cv::Mat grey_left_, grey_right_, in_left_, in_right_, flip_left_, flip_right_, disp_right_, speckle_buf_;
+	cv::Mat grey_left_, grey_right_, in_left_, in_right_, flip_left_, flip_right_, disp_right_, speckle_buf_, disp_updown_;
+	void applyUpDownCheck(cv::Mat& disparity16);
 	cv::Mat pad_left_, pad_right_, pad_disp_;
 };
 
