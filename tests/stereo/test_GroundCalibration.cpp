@@ -258,12 +258,13 @@ TEST(CorrelationStereoUpDown, TheUpsideDownMatchRemovesOutliersAndKeepsTheFloor)
 	{
 		double coverage, bad, pitch_deg;
 	};
-	auto run = [&](bool updown) {
+	auto run = [&](bool updown, bool keep = false) {
 		CorrelationStereo::Parameters p;
 		p.sgbm_mode = "3way";
 		p.min_texture = 0;
 		p.num_disparities = 128;
 		p.updown_check = updown;
+		p.updown_keep = keep;
 		CorrelationStereo cs(CorrelationStereo::Matcher::SGBM, p);
 		cv::Mat d;
 		cs.compute(scene.left, scene.right, d);
@@ -291,5 +292,10 @@ TEST(CorrelationStereoUpDown, TheUpsideDownMatchRemovesOutliersAndKeepsTheFloor)
 	EXPECT_GT(updown.coverage, 0.9 * plain.coverage);
 	EXPECT_NEAR(updown.pitch_deg, 0.0, 0.2);
 	EXPECT_NEAR(plain.pitch_deg, 0.0, 0.2);
+	// updown_keep: where the two disagree the upright match stays, so the upright pixels are kept
+	// (but for the few the speckle filter, run afterwards, now splits off).
+	const Run keep = run(true, true);
+	EXPECT_NEAR(keep.coverage, plain.coverage, 0.005);
+	EXPECT_LT(keep.bad, plain.bad);	 // the agreeing ones are averaged
 }
 }  // namespace lsm::stereo

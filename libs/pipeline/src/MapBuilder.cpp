@@ -1,6 +1,7 @@
 #include "lsm/pipeline/MapBuilder.h"
 
 #include <mrpt/config/CConfigFileBase.h>
+#include <mrpt/config/CConfigFileMemory.h>
 #include <mrpt/core/exceptions.h>
 #include <mrpt/obs/CObservationStereoImages.h>
 
@@ -104,7 +105,14 @@ MapBuilder::MapBuilder(const mrpt::config::CConfigFileBase& cfg) : impl_(std::ma
 		impl_->calib = std::make_unique<Impl::Calibration>();
 		impl_->calib->calibration = stereo::GroundCalibration(gp);
 		impl_->calib->rectifier = stereo::StereoRectifier(rp);
-		impl_->calib->matcher = stereo::createDisparityAlgorithm(cfg, "stereo_cs");
+		// The correlation matcher of [stereo_cs], matching upside down too when updown_check is set
+		// (it removes the floor tilt of SGBM's top-down aggregation, the fit's largest bias).
+		mrpt::config::CConfigFileMemory cs;
+		std::vector<std::string> keys;
+		cfg.getAllKeys("stereo_cs", keys);
+		for (const auto& k : keys) cs.write("stereo_cs", k, cfg.read_string("stereo_cs", k, ""));
+		if (gp.updown_check) cs.write("stereo_cs", "updown_check", "true"), cs.write("stereo_cs", "updown_keep", "false");
+		impl_->calib->matcher = stereo::createDisparityAlgorithm(cs, "stereo_cs");
 	}
 	if (uses_md_ || cfg.sectionExists("motion"))
 	{

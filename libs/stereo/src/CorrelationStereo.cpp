@@ -212,7 +212,9 @@ void CorrelationStereo::applyUpDownCheck(cv::Mat& disparity16)
 		{
 			if (a[c] < min16) continue;	 // already invalid
 			if (b[c] < min16 || std::abs(a[c] - b[c]) > tol)
-				a[c] = invalid;
+			{
+				if (!p_.updown_keep) a[c] = invalid;
+			}
 			else
 				a[c] = static_cast<int16_t>((a[c] + b[c] + 1) >> 1);
 		}

@@ -31,7 +31,7 @@ void CorrelationStereo::Parameters::loadFromConfigFile(const mrpt::config::CConf
 {
 	requireKnownKeys(cfg, section,
 					 {"method", "num_disparities", "min_depth_m", "min_disparity", "uniqueness_ratio", "lr_check", "lr_max_diff_px", "min_texture", "min_correlation", "correlation_window",
-					  "speckle_window_size", "speckle_range_px", "multiscale", "pad_left_border", "updown_check", "updown_max_diff_px", "bm_block_size", "bm_pre_filter_cap", "bm_texture_threshold",
+					  "speckle_window_size", "speckle_range_px", "multiscale", "pad_left_border", "updown_check", "updown_max_diff_px", "updown_keep", "bm_block_size", "bm_pre_filter_cap", "bm_texture_threshold",
 					  "sgbm_block_size", "sgbm_mode", "sgbm_p1", "sgbm_p2", "sgbm_pre_filter_cap", "sgbm_use_color"});
 	LSM_LOAD_PARAM(num_disparities);
 	LSM_LOAD_PARAM(min_depth_m);
@@ -48,6 +48,7 @@ void CorrelationStereo::Parameters::loadFromConfigFile(const mrpt::config::CConf
 	LSM_LOAD_PARAM(pad_left_border);
 	LSM_LOAD_PARAM(updown_check);
 	LSM_LOAD_PARAM(updown_max_diff_px);
+	LSM_LOAD_PARAM(updown_keep);
 	LSM_LOAD_PARAM(bm_block_size);
 	LSM_LOAD_PARAM(bm_pre_filter_cap);
 	LSM_LOAD_PARAM(bm_texture_threshold);
@@ -108,6 +109,7 @@ void CorrelationStereo::Parameters::saveToConfigFile(mrpt::config::CConfigFileBa
 	MRPT_SAVE_CONFIG_VAR_COMMENT(pad_left_border, "also match the leftmost num_disparities columns");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(updown_check, "also match the upside-down pair, keep the mean where both agree");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(updown_max_diff_px, "largest difference of the two kept [px]");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(updown_keep, "where they disagree: keep the upright match (true) or invalidate");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(bm_block_size, "StereoBM window [px], odd, [5, 51]");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(bm_pre_filter_cap, "StereoBM prefilter clip, [1, 63]");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(bm_texture_threshold, "StereoBM texture threshold (window sum)");

@@ -100,6 +100,7 @@ class CorrelationStereo : public DisparityAlgorithm
 		 * pair tilts it the other way by as much. Twice the matching time. */
 		bool updown_check = false;
 		double updown_max_diff_px = 1.0;  //!< [0, 16]
+		bool updown_keep = false;  //!< where the two disagree: keep the upright match (true) or invalidate (false)
 		/** @} */
 		/** @name StereoBM only @{ */
 		int bm_block_size = 11;	 //!< matching window [px], odd, [5, 51]

@@ -71,6 +71,10 @@ class GroundCalibration
 		double z_band_m = 0.4;	//!< and around z = 0 (the recorded mounting's ground) [m]
 		double inlier_m = 0.04;	 //!< RANSAC inlier distance [m]
 		int sample_step_px = 4;	 //!< every n-th row and column of the disparity, [1, 64]
+		/** The fit's disparity: [stereo_cs] with its updown_check on (SGBM's top-down aggregation
+		 * tilts the floor by up to 2 deg; matched upside down too it does not at 640 px, but at
+		 * 320 x 240 the fit gets noisier and biased; see config/build-cs.ini). */
+		bool updown_check = false;
 		int min_points = 300;  //!< a frame fits with at least this many inliers
 		double min_inlier_fraction = 0.5;  //!< ... and this share of the box's points
 		int min_frames = 3;	 //!< frames that fitted, at least, [1, frames]
