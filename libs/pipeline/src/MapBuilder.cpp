@@ -182,7 +182,7 @@ void MapBuilder::process(const mrpt::obs::CObservation::Ptr& obs)
 		auto* c = impl_->calib.get();
 		if (c && !c->result)
 		{
-			calibrateWith(st, frame);
+			calibrateWith(st);
 			c->held.emplace_back(st, frame);
 			if (static_cast<int>(c->held.size()) >= c->calibration.parameters().frames) finishCalibration();
 		}
@@ -203,7 +203,7 @@ void MapBuilder::launch(const std::shared_ptr<mrpt::obs::CObservationStereoImage
 	pending_.push_back({st, frame, mrpt::Clock::toDouble(st->timestamp), last_jobs_[w]});
 }
 
-void MapBuilder::calibrateWith(const std::shared_ptr<mrpt::obs::CObservationStereoImages>& st, int frame)
+void MapBuilder::calibrateWith(const std::shared_ptr<mrpt::obs::CObservationStereoImages>& st)
 {
 	auto& c = *impl_->calib;
 	StageTimer::Scope s(timer_, "camera_calibration");
@@ -221,7 +221,6 @@ void MapBuilder::calibrateWith(const std::shared_ptr<mrpt::obs::CObservationSter
 	{
 		// Bad input (a size mismatch, no calibration): no fit from this frame. Its own job meets the
 		// same error when the frame's turn comes, after the frames before it are in the map.
-		(void)frame;
 	}
 	st->imageLeft.unload();	 // external images: loaded again by the frame's own job
 	st->imageRight.unload();

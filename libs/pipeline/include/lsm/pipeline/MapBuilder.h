@@ -11,6 +11,9 @@
  *  5. the safety labels of the window, merged into the run's CSafetyGridMap: the 2009 analysis
  *     (segmentation, planes, reachability) on the voxel map for cs, the 2008 §VI projection rules
  *     on the evidence grids for ss.
+ * With [camera_calibration] mode report / correct, the run's first `frames` stereo frames are held
+ * back and measured (stereo::GroundCalibration: the camera's mounting against the floor); the
+ * verdict's correction, if applied, goes to every worker's rectifier before the held frames start.
  * Stereo frames wait until the pose source has data at or after their timestamp, so poses are
  * interpolated, never guessed; meanwhile a background task decodes the frame's external images,
  * rectifies the pair and computes its disparity (none of which needs the pose), one frame after the
@@ -181,7 +184,7 @@ class MapBuilder
 	};
 	void flushPending(bool final);
 	void launch(const std::shared_ptr<mrpt::obs::CObservationStereoImages>& st, int frame);  //!< starts its background job, queues it
-	void calibrateWith(const std::shared_ptr<mrpt::obs::CObservationStereoImages>& st, int frame);  //!< one held frame's floor fit
+	void calibrateWith(const std::shared_ptr<mrpt::obs::CObservationStereoImages>& st);  //!< one held frame's floor fit
 	void finishCalibration();  //!< verdict, correction of every worker, release of the held frames
 	void processFrame(const Pending& f, const mrpt::poses::CPose3D& T_map_robot);
 	void runSafety(const mrpt::poses::CPose3D& T_map_robot, int frame);
