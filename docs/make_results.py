@@ -148,13 +148,13 @@ print("""## Reading the numbers (CS, December 2026)
   mend a street that was reached in too few frames; (3) phantom obstacles from stereo mismatches near depth edges (table legs, pickets,
   the ramp's railing) that survive the 3-hit occupancy threshold.
 - **Camera mounting** (`[camera_calibration]`, December 22): every run first fits the floor of its
-  first 10 frames to check the recorded cameraPose. The seven scenes' simulated mounting is
-  exact and the check reads -1.9 (fence, whose frames disagree) to +0.0 deg; none is beyond
-  the 1 deg dead band with agreeing frames, so none of these maps is corrected. Most of that reading is SGBM's: its 3-way mode aggregates from above only and
-  tilts the floor; matched upside down too (`[stereo_cs] updown_check`) the reading is -0.7 to
-  +0.3 deg, but the analysis' thresholds were set on the tilted floor (FN 11.4 -> 13.8 %), so that
-  stays off. Recorded 2 deg off, uncorrected, the average TN falls to 51.7 %; corrected, 65.8
-  (README, lsm-build).
+  first 10 frames (matched in SGBM's symmetric `hh4` mode) to check the recorded cameraPose. The
+  seven scenes' simulated mounting is exact and the check reads -0.6 to +0.15 deg, inside its
+  1 deg dead band, so none of these maps is corrected. Recorded 2 deg off, the average TN falls to
+  51.7 % uncorrected; corrected, 69.6 (FN 11.2), as with the true mounting (README, lsm-build).
+  The map's own matcher (3way) tilts the floor by up to 1.9 deg (it aggregates from above only);
+  matched upside down too (`[stereo_cs] updown_check`) it does not, but the analysis' thresholds
+  were set on the tilted floor (FN 11.4 -> 13.8 %), so that stays off.
 - **Ramps** are GROUND with the right slope since the column heights come from the densest
   range-weighted points (ramp 0.3 deg, sidewalk's curb cut 0.4 deg off; the top voxel's mean gave
   5 cm terraces, 7 deg off, and the ramp and its landing ABOVE_GROUND). The same change blurs a

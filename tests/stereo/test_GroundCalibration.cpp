@@ -208,6 +208,9 @@ TEST(GroundCalibration, ParametersAreCheckedByName)
 	mrpt::config::CConfigFileMemory typo;
 	typo.write("camera_calibration", "frame", "10");
 	EXPECT_THROW(p.loadFromConfigFile(typo, "camera_calibration"), ConfigError);
+	mrpt::config::CConfigFileMemory mode;
+	mode.write("camera_calibration", "sgbm_mode", "5way");
+	EXPECT_THROW(p.loadFromConfigFile(mode, "camera_calibration"), ConfigError);
 	mrpt::config::CConfigFileMemory range;
 	range.write("camera_calibration", "max_x_m", "0.2");  // below min_x_m
 	EXPECT_THROW(p.loadFromConfigFile(range, "camera_calibration"), ConfigError);

@@ -112,6 +112,7 @@ MapBuilder::MapBuilder(const mrpt::config::CConfigFileBase& cfg) : impl_(std::ma
 		cfg.getAllKeys("stereo_cs", keys);
 		for (const auto& k : keys) cs.write("stereo_cs", k, cfg.read_string("stereo_cs", k, ""));
 		if (gp.updown_check) cs.write("stereo_cs", "updown_check", "true"), cs.write("stereo_cs", "updown_keep", "false");
+		if (!gp.sgbm_mode.empty()) cs.write("stereo_cs", "sgbm_mode", gp.sgbm_mode);
 		impl_->calib->matcher = stereo::createDisparityAlgorithm(cs, "stereo_cs");
 	}
 	if (uses_md_ || cfg.sectionExists("motion"))

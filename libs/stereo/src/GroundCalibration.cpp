@@ -59,7 +59,7 @@ bool fitPlane(const std::vector<Eigen::Vector3d>& pts, const std::vector<int>& i
 void GroundCalibration::Parameters::loadFromConfigFile(const mrpt::config::CConfigFileBase& cfg, const std::string& section)
 {
 	requireKnownKeys(cfg, section,
-					 {"mode", "frames", "min_x_m", "max_x_m", "half_width_m", "z_band_m", "inlier_m", "sample_step_px", "updown_check", "min_points", "min_inlier_fraction",
+					 {"mode", "frames", "min_x_m", "max_x_m", "half_width_m", "z_band_m", "inlier_m", "sample_step_px", "updown_check", "sgbm_mode", "min_points", "min_inlier_fraction",
 					  "min_frames", "max_spread_deg", "max_correction_deg", "max_height_correction_m", "dead_band_deg", "dead_band_m"});
 	LSM_LOAD_PARAM(mode);
 	LSM_LOAD_PARAM(frames);
@@ -70,6 +70,7 @@ void GroundCalibration::Parameters::loadFromConfigFile(const mrpt::config::CConf
 	LSM_LOAD_PARAM(inlier_m);
 	LSM_LOAD_PARAM(sample_step_px);
 	LSM_LOAD_PARAM(updown_check);
+	LSM_LOAD_PARAM(sgbm_mode);
 	LSM_LOAD_PARAM(min_points);
 	LSM_LOAD_PARAM(min_inlier_fraction);
 	LSM_LOAD_PARAM(min_frames);
@@ -92,6 +93,7 @@ void GroundCalibration::Parameters::saveToConfigFile(mrpt::config::CConfigFileBa
 	MRPT_SAVE_CONFIG_VAR_COMMENT(inlier_m, "RANSAC inlier distance [m]");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(sample_step_px, "every n-th disparity row and column");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(updown_check, "the fit's matcher also matches upside down ([stereo_cs] updown_check)");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(sgbm_mode, "the fit's SGBM mode (empty = [stereo_cs]'s): sgbm | hh | 3way | hh4");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(min_points, "inliers a frame needs");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(min_inlier_fraction, "inlier share a frame needs");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(min_frames, "fitted frames needed");
@@ -104,6 +106,8 @@ void GroundCalibration::Parameters::saveToConfigFile(mrpt::config::CConfigFileBa
 
 void GroundCalibration::Parameters::validate(const std::string& section) const
 {
+	if (!sgbm_mode.empty() && sgbm_mode != "sgbm" && sgbm_mode != "hh" && sgbm_mode != "3way" && sgbm_mode != "hh4")
+		throwConfigError(section, "sgbm_mode", "unknown mode '" + sgbm_mode + "' (available: sgbm, hh, 3way, hh4, or empty)");
 	if (mode != "off" && mode != "report" && mode != "correct") throwConfigError(section, "mode", "unknown mode '" + mode + "' (available: off, report, correct)");
 	requireInRange(section, "frames", frames, 1, 100);
 	requireInRange(section, "min_x_m", min_x_m, 0.0, 100.0);

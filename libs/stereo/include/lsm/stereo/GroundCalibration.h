@@ -75,6 +75,9 @@ class GroundCalibration
 		 * tilts the floor by up to 2 deg; matched upside down too it does not at 640 px, but at
 		 * 320 x 240 the fit gets noisier and biased; see config/build-cs.ini). */
 		bool updown_check = false;
+		/** The fit's SGBM mode, when [stereo_cs] uses SGBM: empty = [stereo_cs]'s own; hh4 (four
+		 * paths, both ways vertically) does not tilt the floor, at about 9x the time of 3way. */
+		std::string sgbm_mode;
 		int min_points = 300;  //!< a frame fits with at least this many inliers
 		double min_inlier_fraction = 0.5;  //!< ... and this share of the box's points
 		int min_frames = 3;	 //!< frames that fitted, at least, [1, frames]
