@@ -149,9 +149,9 @@ print("""## Reading the numbers (CS, December 2026)
   the ramp's railing) that survive the 3-hit occupancy threshold.
 - **Camera mounting** (`[camera_calibration]`, December 22): every run first fits the floor of its
   first 10 frames (matched in SGBM's symmetric `hh4` mode) to check the recorded cameraPose. The
-  seven scenes' simulated mounting is exact and the check reads -0.6 to +0.15 deg, inside its
+  seven scenes' simulated mounting is exact and the check reads -0.4 to +0.3 deg, inside its
   1 deg dead band, so none of these maps is corrected. Recorded 2 deg off, the average TN falls to
-  51.7 % uncorrected; corrected, 69.6 (FN 11.2), as with the true mounting (README, lsm-build).
+  51.7 % uncorrected; corrected, 69.3 (FN 11.4), as with the true mounting (README, lsm-build).
   The map's own matcher (3way) tilts the floor by up to 1.9 deg (it aggregates from above only);
   matched upside down too (`[stereo_cs] updown_check`) it does not, but the analysis' thresholds
   were set on the tilted floor (FN 11.4 -> 13.8 %), so that stays off.

@@ -2,13 +2,12 @@
 
 #include <mrpt/config/CConfigFileBase.h>
 
-#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
-#include <random>
 
 #include "lsm/core/Params.h"
 #include "lsm/stereo/DisparityToPoints.h"
+#include "lsm/stereo/PlaneModels.h"
 
 namespace lsm::stereo
 {
@@ -34,26 +33,6 @@ double medianAbsDeviation(const std::vector<double>& v, double med)
 	return median(d);
 }
 
-/** Least-squares z = a x + b y + c over pts[idx]; false when degenerate. */
-bool fitPlane(const std::vector<Eigen::Vector3d>& pts, const std::vector<int>& idx, Eigen::Vector3d& abc)
-{
-	if (idx.size() < 3) return false;
-	Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-	for (int i : idx) mean += pts[i];
-	mean /= static_cast<double>(idx.size());
-	Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
-	Eigen::Vector3d b = Eigen::Vector3d::Zero();
-	for (int i : idx)
-	{
-		const Eigen::Vector3d r(pts[i].x() - mean.x(), pts[i].y() - mean.y(), 1.0);
-		A += r * r.transpose();
-		b += r * (pts[i].z() - mean.z());
-	}
-	if (std::abs(A.determinant()) < 1e-12) return false;
-	const Eigen::Vector3d s = A.ldlt().solve(b);
-	abc = Eigen::Vector3d(s.x(), s.y(), s.z() + mean.z() - s.x() * mean.x() - s.y() * mean.y());
-	return true;
-}
 }  // namespace
 
 void GroundCalibration::Parameters::loadFromConfigFile(const mrpt::config::CConfigFileBase& cfg, const std::string& section)
@@ -137,48 +116,28 @@ GroundFrameFit GroundCalibration::fitFrame(const cv::Mat& disparity_px, const St
 	dp.max_range_m = std::hypot(p_.max_x_m + std::abs(rig.T_robot_cam.x()), p_.half_width_m, rig.T_robot_cam.z() + p_.z_band_m) + 1.0;
 	StereoPoints sp;
 	DisparityToPoints(dp).compute(disparity_px, rig, rig.T_robot_cam, sp);
-	std::vector<Eigen::Vector3d> pts;
+	// z ~ a x + b y + c over the box's points: the shared robust fit (RANSAC, then IRLS with Tukey
+	// weights; deterministic), the SS plane fits' own.
+	std::vector<float> g, z;
 	for (const auto& q : sp.points)
-		if (q.x >= p_.min_x_m && q.x <= p_.max_x_m && std::abs(q.y) <= p_.half_width_m && std::abs(q.z) <= p_.z_band_m) pts.emplace_back(q.x, q.y, q.z);
-	out.points = static_cast<int>(pts.size());
-	if (out.points < std::max(3, p_.min_points)) return out;
-
-	// RANSAC over random triples (fixed seed: the same frame gives the same fit), then least squares.
-	std::mt19937 rng(12345);
-	std::uniform_int_distribution<int> pick(0, out.points - 1);
-	Eigen::Vector3d best(0, 0, 0);
-	int best_count = -1;
-	for (int it = 0; it < kRansacIterations; ++it)
-	{
-		const Eigen::Vector3d &p0 = pts[pick(rng)], &p1 = pts[pick(rng)], &p2 = pts[pick(rng)];
-		const Eigen::Vector3d n = (p1 - p0).cross(p2 - p0);
-		if (std::abs(n.z()) < 1e-9 || std::abs(n.z()) < 0.5 * n.norm()) continue;	// degenerate, or steeper than 60 deg
-		const double a = -n.x() / n.z(), b = -n.y() / n.z(), c = p0.z() - a * p0.x() - b * p0.y();
-		const double scale = 1.0 / std::sqrt(1 + a * a + b * b);
-		int count = 0;
-		for (const auto& p : pts) count += std::abs(p.z() - a * p.x() - b * p.y() - c) * scale <= p_.inlier_m;
-		if (count > best_count) best_count = count, best = Eigen::Vector3d(a, b, c);
-	}
-	if (best_count < 3) return out;
-	Eigen::Vector3d abc = best;
-	std::vector<int> inl;
-	for (int round = 0; round < 2; ++round)	 // refit, re-select, refit
-	{
-		inl.clear();
-		const double scale = 1.0 / std::sqrt(1 + abc.x() * abc.x() + abc.y() * abc.y());
-		for (int i = 0; i < out.points; ++i)
-			if (std::abs(pts[i].z() - abc.x() * pts[i].x() - abc.y() * pts[i].y() - abc.z()) * scale <= p_.inlier_m) inl.push_back(i);
-		if (!fitPlane(pts, inl, abc)) return out;
-	}
-	out.inliers = static_cast<int>(inl.size());
+		if (q.x >= p_.min_x_m && q.x <= p_.max_x_m && std::abs(q.y) <= p_.half_width_m && std::abs(q.z) <= p_.z_band_m)
+			g.insert(g.end(), {q.x, q.y, 1.0f}), z.push_back(q.z);
+	out.points = static_cast<int>(z.size());
+	PlaneFitSettings fs;
+	fs.inlier_px = p_.inlier_m;	 // residual units: metres here
+	fs.ransac_iterations = kRansacIterations;
+	fs.min_points = std::max(3, p_.min_points);
+	fs.min_inlier_fraction = 0;	 // judged below
+	const auto fit = fitPlaneRobust(g, z, {true, true, true}, fs, 12345);
+	if (!fit) return out;
+	const double a = fit->theta[0], b = fit->theta[1], c = fit->theta[2];
 	double sse = 0;
-	for (int i : inl)
+	for (size_t i = 0; i < z.size(); ++i)
 	{
-		const double e = pts[i].z() - abc.x() * pts[i].x() - abc.y() * pts[i].y() - abc.z();
-		sse += e * e;
+		const double e = z[i] - a * g[3 * i] - b * g[3 * i + 1] - c;
+		if (std::abs(e) <= p_.inlier_m) sse += e * e, ++out.inliers;
 	}
-	out.rms_m = std::sqrt(sse / std::max<size_t>(1, inl.size()));
-	const double a = abc.x(), b = abc.y(), c = abc.z();
+	out.rms_m = std::sqrt(sse / std::max(1, out.inliers));
 	out.pitch_rad = std::atan2(a, std::sqrt(1 + b * b));
 	out.roll_rad = std::atan2(-b, 1.0);
 	const auto& C = rig.T_robot_cam;
