@@ -27,6 +27,14 @@ void requireInRange(const std::string& section, const std::string& key, double v
 	}
 }
 
+void requireOneOf(const std::string& section, const std::string& key, const std::string& value, const std::vector<std::string>& allowed)
+{
+	if (std::find(allowed.begin(), allowed.end(), value) != allowed.end()) return;
+	std::string list;
+	for (const auto& a : allowed) list += (list.empty() ? "" : " | ") + a;
+	throwConfigError(section, key, "'" + value + "' is not one of " + list);
+}
+
 void requirePositive(const std::string& section, const std::string& key, double value)
 {
 	if (!(value > 0))

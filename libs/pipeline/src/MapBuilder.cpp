@@ -1,7 +1,6 @@
 #include "lsm/pipeline/MapBuilder.h"
 
 #include <mrpt/config/CConfigFileBase.h>
-#include <mrpt/config/CConfigFileMemory.h>
 #include <mrpt/core/exceptions.h>
 #include <mrpt/obs/CObservationStereoImages.h>
 
@@ -16,6 +15,7 @@
 #include "lsm/maps/CMotionDropOffGrid.h"
 #include "lsm/maps/CSafetyGridMap.h"
 #include "lsm/pose/PoseEstimator.h"
+#include "lsm/stereo/CorrelationStereo.h"
 
 namespace lsm::pipeline
 {
@@ -105,15 +105,17 @@ MapBuilder::MapBuilder(const mrpt::config::CConfigFileBase& cfg) : impl_(std::ma
 		impl_->calib = std::make_unique<Impl::Calibration>();
 		impl_->calib->calibration = stereo::GroundCalibration(gp);
 		impl_->calib->rectifier = stereo::StereoRectifier(rp);
-		// The correlation matcher of [stereo_cs], matching upside down too when updown_check is set
-		// (it removes the floor tilt of SGBM's top-down aggregation, the fit's largest bias).
-		mrpt::config::CConfigFileMemory cs;
-		std::vector<std::string> keys;
-		cfg.getAllKeys("stereo_cs", keys);
-		for (const auto& k : keys) cs.write("stereo_cs", k, cfg.read_string("stereo_cs", k, ""));
-		if (gp.updown_check) cs.write("stereo_cs", "updown_check", "true"), cs.write("stereo_cs", "updown_keep", "false");
-		if (!gp.sgbm_mode.empty()) cs.write("stereo_cs", "sgbm_mode", gp.sgbm_mode);
-		impl_->calib->matcher = stereo::createDisparityAlgorithm(cs, "stereo_cs");
+		// The correlation matcher of [stereo_cs] with the check's changes: matching upside down too
+		// (updown_check) and its own SGBM mode (sgbm_mode), both against the floor tilt of SGBM's
+		// top-down aggregation, the fit's largest bias.
+		const std::string method = cfg.read_string("stereo_cs", "method", "");
+		if (method != "bm" && method != "sgbm")
+			throwConfigError("stereo_cs", "method", "is '" + method + "', but [camera_calibration] mode " + gp.mode + " measures with a correlation matcher (bm or sgbm)");
+		stereo::CorrelationStereo::Parameters cp;
+		cp.loadFromConfigFile(cfg, "stereo_cs");
+		if (gp.updown_check) cp.updown_check = true, cp.updown_keep = false;
+		if (!gp.sgbm_mode.empty()) cp.sgbm_mode = gp.sgbm_mode;
+		impl_->calib->matcher = std::make_unique<stereo::CorrelationStereo>(method == "bm" ? stereo::CorrelationStereo::Matcher::BM : stereo::CorrelationStereo::Matcher::SGBM, cp);
 	}
 	if (uses_md_ || cfg.sectionExists("motion"))
 	{

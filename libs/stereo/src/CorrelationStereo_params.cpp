@@ -11,14 +11,6 @@ namespace lsm::stereo
 {
 namespace
 {
-void requireOneOf(const std::string& section, const std::string& key, const std::string& value, const std::vector<std::string>& allowed)
-{
-	if (std::find(allowed.begin(), allowed.end(), value) != allowed.end()) return;
-	std::string list;
-	for (const auto& a : allowed) list += (list.empty() ? "" : " | ") + a;
-	throwConfigError(section, key, "'" + value + "' is not one of " + list);
-}
-
 void requireOdd(const std::string& section, const std::string& key, int value)
 {
 	if (value % 2 == 0) throwConfigError(section, key, "value " + std::to_string(value) + " must be odd");

@@ -85,8 +85,7 @@ void GroundCalibration::Parameters::saveToConfigFile(mrpt::config::CConfigFileBa
 
 void GroundCalibration::Parameters::validate(const std::string& section) const
 {
-	if (!sgbm_mode.empty() && sgbm_mode != "sgbm" && sgbm_mode != "hh" && sgbm_mode != "3way" && sgbm_mode != "hh4")
-		throwConfigError(section, "sgbm_mode", "unknown mode '" + sgbm_mode + "' (available: sgbm, hh, 3way, hh4, or empty)");
+	if (!sgbm_mode.empty()) requireOneOf(section, "sgbm_mode", sgbm_mode, {"sgbm", "hh", "3way", "hh4"});  // as [stereo_cs]'s
 	if (mode != "off" && mode != "report" && mode != "correct") throwConfigError(section, "mode", "unknown mode '" + mode + "' (available: off, report, correct)");
 	requireInRange(section, "frames", frames, 1, 100);
 	requireInRange(section, "min_x_m", min_x_m, 0.0, 100.0);

@@ -6,18 +6,6 @@
 
 namespace lsm::stereo
 {
-namespace
-{
-void requireOneOf(const std::string& section, const std::string& key, const std::string& value, const std::vector<std::string>& allowed)
-{
-	for (const auto& a : allowed)
-		if (a == value) return;
-	std::string list;
-	for (const auto& a : allowed) list += (list.empty() ? "" : " | ") + a;
-	throwConfigError(section, key, "'" + value + "' is not one of " + list);
-}
-}  // namespace
-
 void SegmentationStereo::Parameters::loadFromConfigFile(const mrpt::config::CConfigFileBase& cfg, const std::string& section)
 {
 	requireKnownKeys(cfg, section,

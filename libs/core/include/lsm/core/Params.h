@@ -27,6 +27,8 @@ struct ConfigError : std::runtime_error
 void requireInRange(const std::string& section, const std::string& key, double value, double lo, double hi);
 /** Throws unless value > 0. */
 void requirePositive(const std::string& section, const std::string& key, double value);
+/** Throws unless value is one of `allowed` (the message lists them). */
+void requireOneOf(const std::string& section, const std::string& key, const std::string& value, const std::vector<std::string>& allowed);
 
 /** Throws naming the first key of `section` in `cfg` that is not in `known` (typos in .ini files). */
 void requireKnownKeys(const mrpt::config::CConfigFileBase& cfg, const std::string& section, const std::vector<std::string>& known);
