@@ -3,6 +3,7 @@
 
 #include <iostream>
 
+#include "lsm/core/Allocator.h"
 #include "lsm/core/CommandLine.h"
 #include "lsm/core/ErrorText.h"
 #include "lsm/core/FileUtils.h"
@@ -13,6 +14,7 @@ int main(int argc, char** argv)
 {
 	try
 	{
+		lsm::retainFreedMemory();  // per-frame buffers are reused, not faulted in again (Allocator.h)
 		lsm::registerAllClasses();
 		TCLAP::CmdLine cmd("lsm-build: builds the local safety map of a rawlog (stereo + laser + odometry)", ' ', LSM_VERSION);
 		TCLAP::ValueArg<std::string> rawlog("r", "rawlog", "input rawlog (images in <name>_Images/ beside it)", true, "", "FILE", cmd);

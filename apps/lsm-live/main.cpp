@@ -6,6 +6,7 @@
 #include <memory>
 #include <sstream>
 
+#include "lsm/core/Allocator.h"
 #include "lsm/core/CommandLine.h"
 #include "lsm/core/ErrorText.h"
 #include "lsm/core/Params.h"
@@ -18,6 +19,7 @@ int main(int argc, char** argv)
 {
 	try
 	{
+		lsm::retainFreedMemory();  // per-frame buffers are reused, not faulted in again (Allocator.h)
 		lsm::registerAllClasses();
 		lsm::registerAllClasses_lsm_live();
 		TCLAP::CmdLine cmd("lsm-live: live local safety map from stereo + laser + odometry through MRPT hardware drivers (Ctrl+C stops and saves)", ' ', LSM_VERSION);

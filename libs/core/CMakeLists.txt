@@ -6,6 +6,7 @@ lsm_add_library(core
     src/SafetyMapFiles.cpp
     src/Trajectory.cpp
     src/Params.cpp
+    src/Allocator.cpp
     src/RawlogWriter.cpp
     src/register.cpp
   PUBLIC_DEPS mrpt::poses mrpt::containers mrpt::config mrpt::obs mrpt::io mrpt::serialization

@@ -6,5 +6,6 @@ lsm_add_test(test_core
     test_Params.cpp
     test_RawlogWriter.cpp
     test_FileUtils.cpp
+    test_Allocator.cpp
   DEPS lsm::all opencv_imgcodecs)
 target_include_directories(test_core PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
