@@ -389,7 +389,7 @@ TEST(ReachMemory, GrowsWithTheWindowAndClampsItsCounts)
 }
 TEST(SafetyAnalyzer, ParametersFromTheIniSection)
 {
-	mrpt::config::CConfigFileMemory cfg("[safety]\nprior_seed_fraction = 0.5\nmax_step_m = 0.04\nstart_radius_m = 2.5\nincline_excess_m = 0.04\nlevel_excess_m = 0.06\nmax_ground_speck_cells = 5\n");
+	mrpt::config::CConfigFileMemory cfg("[safety]\nprior_seed_fraction = 0.5\nmax_step_m = 0.04\nstart_radius_m = 2.5\nincline_excess_m = 0.04\nlevel_excess_m = 0.06\nmax_ground_speck_cells = 5\nlower_blur_m = 0.1\n");
 	SafetyAnalyzer::Parameters p;
 	p.loadFromConfigFile(cfg, "safety");
 	EXPECT_DOUBLE_EQ(p.prior_seed_fraction, 0.5);
@@ -398,6 +398,7 @@ TEST(SafetyAnalyzer, ParametersFromTheIniSection)
 	EXPECT_DOUBLE_EQ(p.incline_excess_m, 0.04);
 	EXPECT_DOUBLE_EQ(p.level_excess_m, 0.06);
 	EXPECT_EQ(p.max_ground_speck_cells, 5);
+	EXPECT_DOUBLE_EQ(p.lower_blur_m, 0.1);
 	const auto errorOf = [](const std::string& text) {
 		return lsm::test::configErrorOf([&] {
 			mrpt::config::CConfigFileMemory c(text);
@@ -408,6 +409,7 @@ TEST(SafetyAnalyzer, ParametersFromTheIniSection)
 	const std::string range = errorOf("[safety]\nprior_seed_fraction = 1.5\n");
 	EXPECT_TRUE(lsm::test::contains(range, "prior_seed_fraction")) << range;
 	EXPECT_TRUE(lsm::test::contains(errorOf("[safety]\nincline_excess_m = -0.1\n"), "incline_excess_m"));
+	EXPECT_TRUE(lsm::test::contains(errorOf("[safety]\nlower_blur_m = -1\n"), "lower_blur_m"));
 	const std::string typo = errorOf("[safety]\nprior_seed = 0.5\n");
 	EXPECT_TRUE(lsm::test::contains(typo, "safety") && lsm::test::contains(typo, "prior_seed")) << typo;
 }
@@ -519,5 +521,49 @@ TEST(SafetyAnalyzer, GroundSpeckOverALowerLandingTakesTheHazardAroundIt)
 	EXPECT_EQ(on.map.labelAtPoint(4.5, 1.0), Label::Ground);	// 9 cells: larger than the limit
 	EXPECT_EQ(on.map.labelAtPoint(1.0, 0.0), Label::Ground);
 	EXPECT_EQ(on.map.labelAtPoint(2.975, 0.0), Label::DropOffEdge);
+}
+}  // namespace
+
+namespace
+{
+TEST(SafetyAnalyzer, LowerBlurWithinReachOfBelowGroundBecomesBelowGround)
+{
+	// A lateral drop's long strip: floor at 0 up to x = 3, a strip 7 cm down at 3.0 < x <= 3.2
+	// along the whole window (4 x 80 cells), one unobserved column of cells at 3.2 < x <= 3.25, the
+	// lower floor 0.30 m down beyond. BELOW_GROUND starts at the cell centred at x = 3.275; counted
+	// from it, the gap is 1 step away and the strip's cells at 3.175 / 3.125 / 3.075 / 3.025 are
+	// 2 / 3 / 4 / 5 steps away.
+	const Scene s = [](double x, double) {
+		if (x <= 3.0) return floorAt(0.0);
+		if (x <= 3.2) return floorAt(-0.07);
+		if (x <= 3.25) return std::vector<std::pair<float, float>>{};
+		return floorAt(-0.30);
+	};
+	auto run = [&](double reach_m) {
+		SafetyAnalyzer an;
+		an.params.lower_blur_m = reach_m;
+		return Result{an.analyze(makeColumns(s), 0.0, 0.0, 0.0)};
+	};
+	const auto off = run(0.0);	// the paper's analysis: level ground, cut off
+	EXPECT_EQ(off.at(3.125, 0.5), Label::Ground);
+	EXPECT_EQ(off.at(3.5, 0.5), Label::BelowGround);
+	const auto near3 = run(0.15);  // 3 steps
+	EXPECT_EQ(near3.at(3.175, 0.5), Label::BelowGround);
+	EXPECT_EQ(near3.at(3.125, 0.5), Label::BelowGround);
+	EXPECT_EQ(near3.at(3.075, 0.5), Label::Ground);
+	EXPECT_EQ(near3.at(3.025, -1.0), Label::Ground);
+	const auto near5 = run(0.25);  // 5 steps: the whole strip
+	for (double x : {3.025, 3.075, 3.125, 3.175}) EXPECT_EQ(near5.at(x, 0.5), Label::BelowGround) << x;
+	EXPECT_EQ(near5.at(2.975, 0.5), Label::DropOffEdge);  // the lip
+	EXPECT_EQ(near5.at(2.5, 0.5), Label::Ground);
+	// The same strip as a gutter (the floor beyond level with the robot's): no BELOW_GROUND, no change.
+	SafetyAnalyzer an;
+	an.params.lower_blur_m = 0.25;
+	const Result gutter{an.analyze(makeColumns([](double x, double) {
+		if (x > 3.0 && x <= 3.2) return floorAt(-0.07);
+		return floorAt(0.0);
+	}), 0.0, 0.0, 0.0)};
+	EXPECT_EQ(gutter.at(3.125, 0.5), Label::Ground);
+	EXPECT_EQ(gutter.at(3.5, 0.5), Label::Ground);
 }
 }  // namespace

@@ -29,6 +29,8 @@ class Analysis
 	void label();
 	void dropEdges();
 	void absorbGroundSpecks();
+	void lowerBlurNearBelow();
+	std::vector<char> cut_lower_;  //!< per cell: GROUND, unreachable and lower than its reference by more than a step
 	void removeSmallPatches(Label l, int min_cells);
 	template <typename F>
 	void forEachPatch(Label l, F&& f);

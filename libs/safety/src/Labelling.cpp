@@ -41,6 +41,7 @@ SafetyAnalysis Analysis::run(double rx, double ry, double z_ground, const ReachM
 	removeSmallPatches(Label::BelowGround, p_.min_below_cells);
 	removeSmallPatches(Label::AboveGround, p_.min_above_cells);
 	if (p_.max_ground_speck_cells > 0) absorbGroundSpecks();
+	if (p_.lower_blur_m > 0) lowerBlurNearBelow();
 	dropEdges();
 	out_.reachable.assign(g_.cellCount(), SafetyAnalysis::kUnobserved);
 	for (size_t c = 0; c < g_.cellCount(); ++c)
@@ -205,6 +206,7 @@ void Analysis::label()
 	m.labels.assign(g_.cellCount(), code(Label::Unknown));
 	m.height_m.assign(g_.cellCount(), kNaN);
 	m.slope_deg.assign(g_.cellCount(), kNaN);
+	cut_lower_.assign(g_.cellCount(), 0);
 	const double clearance = p_.robot_height_m + p_.clearance_margin_m;
 	const double level_tol = std::max(p_.max_step_m, 0.5 * p_.obstacle_min_height_m);
 	for (size_t c = 0; c < g_.cellCount(); ++c)
@@ -235,6 +237,7 @@ void Analysis::label()
 			// Raised beyond the level tolerance: ABOVE; lower than drop_min (the 2008 ground band):
 			// BELOW; in between: level ground cut off from the robot (or stereo noise at range).
 			l = dh > level_tol || (steep && dh >= -level_tol) ? Label::AboveGround : dh < -p_.drop_min_m ? Label::BelowGround : Label::Ground;
+			if (l == Label::Ground && dh < -p_.max_step_m) cut_lower_[c] = 1;
 		}
 		m.labels[c] = code(l);
 		if (top) m.height_m[c] = top->z_top;
@@ -302,6 +305,38 @@ void Analysis::absorbGroundSpecks()
 			if (2 * votes[code(h)] > labelled + votes[code(Label::Unknown)])
 				for (size_t c : comp) m.labels[c] = code(h);
 	});
+}
+
+void Analysis::lowerBlurNearBelow()
+{
+	// Breadth-first from every BELOW_GROUND cell over cut-off lower GROUND cells and unobserved
+	// cells (8-connected), at most k steps; the cut-off cells reached become BELOW_GROUND.
+	auto& m = out_.map;
+	const int k = std::max(1, static_cast<int>(std::lround(p_.lower_blur_m / g_.resolution_m)));
+	std::vector<int> dist(g_.cellCount(), -1);
+	std::vector<size_t> q;
+	for (size_t c = 0; c < g_.cellCount(); ++c)
+		if (m.labels[c] == code(Label::BelowGround)) dist[c] = 0, q.push_back(c);
+	std::vector<size_t> convert;
+	for (size_t head = 0; head < q.size(); ++head)
+	{
+		const size_t c = q[head];
+		if (dist[c] >= k) continue;
+		const int x = static_cast<int>(c % g_.width), y = static_cast<int>(c / g_.width);
+		for (int dy = -1; dy <= 1; ++dy)
+			for (int dx = -1; dx <= 1; ++dx)
+			{
+				if (!g_.contains(x + dx, y + dy)) continue;
+				const size_t n = g_.linear(x + dx, y + dy);
+				if (dist[n] >= 0) continue;
+				const bool cut = cut_lower_[n] && m.labels[n] == code(Label::Ground);
+				if (!cut && !cols_.columns[n].empty()) continue;
+				dist[n] = dist[c] + 1;
+				q.push_back(n);
+				if (cut) convert.push_back(n);
+			}
+	}
+	for (size_t c : convert) m.labels[c] = code(Label::BelowGround);
 }
 
 void Analysis::dropEdges()

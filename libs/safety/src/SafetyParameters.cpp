@@ -9,7 +9,7 @@ void SafetyAnalyzer::Parameters::loadFromConfigFile(const mrpt::config::CConfigF
 {
 	requireKnownKeys(cfg, section,
 					 {"robot_height_m", "clearance_margin_m", "max_step_m", "segment_step_m", "plane_step_tolerance_m", "max_slope_deg", "slope_tolerance_deg", "level_slope_deg", "min_incline_length_m", "incline_excess_m", "level_excess_m", "obstacle_min_height_m", "drop_min_m",
-					  "drop_search_m", "ref_radius_m", "gap_bridge_m", "min_region_cells", "min_propagate_cells", "min_below_cells", "min_above_cells", "max_ground_speck_cells", "slope_window_cells", "start_radius_m", "prior_seed_fraction"});
+					  "drop_search_m", "ref_radius_m", "gap_bridge_m", "min_region_cells", "min_propagate_cells", "min_below_cells", "min_above_cells", "max_ground_speck_cells", "lower_blur_m", "slope_window_cells", "start_radius_m", "prior_seed_fraction"});
 	LSM_LOAD_PARAM(robot_height_m);
 	LSM_LOAD_PARAM(clearance_margin_m);
 	LSM_LOAD_PARAM(max_step_m);
@@ -31,6 +31,7 @@ void SafetyAnalyzer::Parameters::loadFromConfigFile(const mrpt::config::CConfigF
 	LSM_LOAD_PARAM(min_propagate_cells);
 	LSM_LOAD_PARAM(min_above_cells);
 	LSM_LOAD_PARAM(max_ground_speck_cells);
+	LSM_LOAD_PARAM(lower_blur_m);
 	LSM_LOAD_PARAM(slope_window_cells);
 	LSM_LOAD_PARAM(start_radius_m);
 	LSM_LOAD_PARAM(prior_seed_fraction);
@@ -55,6 +56,7 @@ void SafetyAnalyzer::Parameters::loadFromConfigFile(const mrpt::config::CConfigF
 	requireInRange(section, "min_propagate_cells", min_propagate_cells, 1, 100000);
 	requireInRange(section, "min_above_cells", min_above_cells, 1, 100000);
 	requireInRange(section, "max_ground_speck_cells", max_ground_speck_cells, 0, 1000);
+	requireInRange(section, "lower_blur_m", lower_blur_m, 0, 5);
 	requireInRange(section, "slope_window_cells", slope_window_cells, 1, 10);
 	requireInRange(section, "start_radius_m", start_radius_m, 0.1, 20);
 	requireInRange(section, "prior_seed_fraction", prior_seed_fraction, 0, 1);
@@ -82,6 +84,7 @@ void SafetyAnalyzer::Parameters::saveToConfigFile(mrpt::config::CConfigFileBase&
 	MRPT_SAVE_CONFIG_VAR_COMMENT(min_propagate_cells, "smaller regions do not pass reachability on [cells]");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(min_below_cells, "smaller BELOW_GROUND patches become UNKNOWN [cells]");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(min_above_cells, "smaller ABOVE_GROUND patches become UNKNOWN [cells]");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(lower_blur_m, "cut-off GROUND lower than the reference by > max_step_m within this distance of BELOW_GROUND becomes BELOW_GROUND [m]; 0 = off");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(max_ground_speck_cells, "GROUND patches this small amid one hazard take it (0 = off)");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(slope_window_cells, "half-size of the local slope window [cells]");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(start_radius_m, "start regions within this radius of the robot [m]");

@@ -92,6 +92,13 @@ class SafetyAnalyzer
 		int min_below_cells = 12;  //!< smaller BELOW_GROUND patches are noise (stereo outliers beyond the floor) -> UNKNOWN
 		int max_ground_speck_cells = 0;	 //!< GROUND patches of at most this many cells whose surroundings are mostly one hazard take it (0 = off)
 		int min_above_cells = 3;  //!< smaller ABOVE_GROUND patches are noise -> UNKNOWN
+		/** Unreachable cells lower than their reference by more than max_step_m but by less than
+		 * drop_min_m are level ground cut off from the robot (GROUND). Beyond a drop's lip stereo
+		 * blurs the lower side up towards the upper level, and such cells form a strip between the
+		 * lip and the lower side's BELOW_GROUND: those within this distance of a BELOW_GROUND cell,
+		 * counted in 8-connected steps over cut-off lower and unobserved cells, become BELOW_GROUND
+		 * [m] (0 = off). */
+		double lower_blur_m = 0.0;
 		int slope_window_cells = 4;	 //!< half-size of the local slope window [cells] (9 x 9 cells: stereo height noise)
 		double start_radius_m = 3.0;  //!< reachability starts from the region with the most cells within this radius at the robot's height
 		/** With the run's ReachMemory given to analyze(): a region also starts reachability when,
