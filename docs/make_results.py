@@ -122,7 +122,13 @@ print("""## Reading the numbers (CS, December 2026)
   incline_excess_m` / `level_excess_m`, December 21) no longer do: auditorium's FN 37.2 -> 28.8 %,
   fence 6.5 -> 4.6, plants 11.5 -> 9.7; the average 14.2 -> 12.5. GROUND specks of up to 5 cells
   amid one hazard now take it (`max_ground_speck_cells`: stray voxels at floor level over stairs'
-  landing, 1 m down): stairs 13.1 -> 10.6 %, the average 12.5 -> 11.6.
+  landing, 1 m down): stairs 13.1 -> 10.6 %, the average 12.5 -> 11.6. Beyond a lip, stereo blurs
+  the lower side up towards the upper level; the 2009 rules called those cells (unreachable, 3-10 cm
+  below the reference) level ground cut off from the robot. Those within 0.1 m of BELOW_GROUND now
+  take it (`lower_blur_m`, December 22): auditorium's FN 26.5 -> 19.1 %, stairs 10.7 -> 4.1,
+  plants 8.4 -> 6.0, the average 11.4 -> 8.9, at a cost of 1.3 points of TN (fence 51.9 -> 48.4).
+  Auditorium's remaining FN is mostly its seating floor taken for level ground where no BELOW_GROUND
+  cell is near (the lower side seen only far away).
 - **Drop-offs**: every one of at least 0.10 m has BELOW_GROUND or DROP_OFF_EDGE cells within
   0.15 m of its lip except ramp's 0.77 m drop (at the landing's far end, 7 m beyond the route's end,
   behind the railing) and plants' lateral 0.15 m drop. Plants' hung on one lip cell at 0.11 m; since
@@ -151,10 +157,10 @@ print("""## Reading the numbers (CS, December 2026)
   first 10 frames (matched in SGBM's symmetric `hh4` mode) to check the recorded cameraPose. The
   seven scenes' simulated mounting is exact and the check reads -0.4 to +0.3 deg, inside its
   1 deg dead band, so none of these maps is corrected. Recorded 2 deg off, the average TN falls to
-  51.7 % uncorrected; corrected, 69.3 (FN 11.4), as with the true mounting (README, lsm-build).
+  46.1 % uncorrected; corrected, 68.0 (FN 9.0), as with the true mounting, 68.1 / 8.9 (README, lsm-build).
   The map's own matcher (3way) tilts the floor by up to 1.9 deg (it aggregates from above only);
   matched upside down too (`[stereo_cs] updown_check`) it does not, but the analysis' thresholds
-  were set on the tilted floor (FN 11.4 -> 13.8 %), so that stays off.
+  were set on the tilted floor (FN 11.4 -> 13.8 %, measured before `lower_blur_m`), so that stays off.
 - **Ramps** are GROUND with the right slope since the column heights come from the densest
   range-weighted points (ramp 0.3 deg, sidewalk's curb cut 0.4 deg off; the top voxel's mean gave
   5 cm terraces, 7 deg off, and the ramp and its landing ABOVE_GROUND). The same change blurs a
@@ -196,9 +202,12 @@ print("""## Reading the numbers (CS, December 2026)
   640x480 image as lsm-sim writes them since December 21, zlib's RLE strategy; 5.9 ms with the
   default strategy). After the voxel insertion gathered each step's points per voxel (BM_Insert
   18.5-20 -> 14.4 ms, December 21) CS's median frame went from 17.3-21.3 to 20.4-25.0 frames/s
-  on the seven scenes in one results run and 18.9-23.9 in the next (this table; same code, the
-  shared host busier): the 20 frames/s target is met with no margin, and the rate varies by about
-  1.5 frames/s between runs;
+  on the seven scenes in one results run and 18.9-23.9 in the next (same code, the shared host
+  busier); this table's run (December 22) gives 21.2-25.7: the 20 frames/s target is met with a
+  small margin, and the rate varies by about 1.5-3 frames/s between runs with the host's load.
+  SS went from 15.0-16.2 to 19.0-20.8 frames/s in the same step, mostly because lsm-build now keeps
+  freed large blocks instead of unmapping them (`lsm::retainFreedMemory`; on ramp, the same binary
+  with and without it: 15.4-16.7 -> 19.5-19.7 frames/s, `ss_segmentation` 80-83 -> 42 ms);
   `bench_pipeline` (docs/BENCHMARKS.md, `scripts/benchmarks.sh`) gives the CS frame rate with the
   images already decoded (a live camera; target 20) and with the decoding sharing the cores.
   Targets: cs 20 frames/s (issue 3, a live camera: see BENCHMARKS.md), ss and ss+md 10 frames/s.
