@@ -13,7 +13,7 @@ namespace lsm
  * blocks above its mmap threshold with mmap and unmaps them when freed, and trims the heap's free
  * top, so every frame touched its buffers anew, one page fault per 4 KB page. With the threshold at
  * 512 MB and trimming from 1 GB of free top, a freed block is reused by the next frame. Measured on
- * the auditorium scene (lsm-build, cs, 343 frames): minor page faults 466 000 -> 356 000, the
+ * the auditorium scene (lsm-build, cs, 343 frames): minor page faults 466 000 -> 351 000, the
  * mounting check 166 -> 41 ms per frame (1.3 s less at the start of a run), the same peak memory
  * (1.22 GB); CS's per-frame rate unchanged. On ramp with SS (--method ss), whose segmentation
  * allocates per frame too: 15.4-16.7 -> 19.5-19.7 frames/s median, ss_segmentation 80-83 -> 42 ms,
