@@ -30,13 +30,18 @@ class Analysis
 	void dropEdges();
 	void absorbGroundSpecks();
 	void lowerBlurNearBelow();
-	std::vector<char> cut_lower_;  //!< per cell: GROUND, unreachable and lower than its reference by more than a step
 	void removeSmallPatches(Label l, int min_cells);
 	template <typename F>
 	void forEachPatch(Label l, F&& f);
 	int relabelComponents(const std::vector<int>& key, bool bound_level = false);
 	/** Whether cell c belongs to a reachable region. */
 	bool reached(size_t c) const { return region_[c] >= 0 && regions_[region_[c]].reachable; }
+	/** Whether cell c is level ground cut off from the robot (GROUND, unreachable) lower than its
+	 * reference by more than a step (after label()). */
+	bool cutOffLower(size_t c) const
+	{
+		return out_.map.labels[c] == code(Label::Ground) && !reached(c) && static_cast<double>(out_.map.height_m[c]) - ref_[c] < -p_.max_step_m;
+	}
 
 	const ColumnSurfaces& cols_;
 	const SafetyAnalyzer::Parameters& p_;

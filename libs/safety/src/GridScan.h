@@ -25,4 +25,13 @@ std::optional<size_t> firstOutwards(const GridGeometry& g, int x, int y, int d, 
 	}
 	return std::nullopt;
 }
+/** Calls f(linear index) for each of the up to 8 neighbours of cell c that lie in the grid. */
+template <typename F>
+void forEachNeighbour8(const GridGeometry& g, size_t c, F&& f)
+{
+	const int x = static_cast<int>(c % g.width), y = static_cast<int>(c / g.width);
+	for (int dy = -1; dy <= 1; ++dy)
+		for (int dx = -1; dx <= 1; ++dx)
+			if ((dx != 0 || dy != 0) && g.contains(x + dx, y + dy)) f(g.linear(x + dx, y + dy));
+}
 }  // namespace lsm::safety::detail

@@ -206,7 +206,6 @@ void Analysis::label()
 	m.labels.assign(g_.cellCount(), code(Label::Unknown));
 	m.height_m.assign(g_.cellCount(), kNaN);
 	m.slope_deg.assign(g_.cellCount(), kNaN);
-	cut_lower_.assign(g_.cellCount(), 0);
 	const double clearance = p_.robot_height_m + p_.clearance_margin_m;
 	const double level_tol = std::max(p_.max_step_m, 0.5 * p_.obstacle_min_height_m);
 	for (size_t c = 0; c < g_.cellCount(); ++c)
@@ -237,7 +236,6 @@ void Analysis::label()
 			// Raised beyond the level tolerance: ABOVE; lower than drop_min (the 2008 ground band):
 			// BELOW; in between: level ground cut off from the robot (or stereo noise at range).
 			l = dh > level_tol || (steep && dh >= -level_tol) ? Label::AboveGround : dh < -p_.drop_min_m ? Label::BelowGround : Label::Ground;
-			if (l == Label::Ground && dh < -p_.max_step_m) cut_lower_[c] = 1;
 		}
 		m.labels[c] = code(l);
 		if (top) m.height_m[c] = top->z_top;
@@ -258,16 +256,9 @@ void Analysis::forEachPatch(Label l, F&& f)
 		comp.assign(1, s);
 		seen[s] = 1;
 		for (size_t k = 0; k < comp.size(); ++k)
-		{
-			const int x = static_cast<int>(comp[k] % g_.width), y = static_cast<int>(comp[k] / g_.width);
-			for (int dy = -1; dy <= 1; ++dy)
-				for (int dx = -1; dx <= 1; ++dx)
-				{
-					if (!g_.contains(x + dx, y + dy)) continue;
-					const size_t nc = g_.linear(x + dx, y + dy);
-					if (!seen[nc] && m.labels[nc] == code(l)) seen[nc] = 1, comp.push_back(nc);
-				}
-		}
+			forEachNeighbour8(g_, comp[k], [&](size_t nc) {
+				if (!seen[nc] && m.labels[nc] == code(l)) seen[nc] = 1, comp.push_back(nc);
+			});
 		f(comp);
 	}
 }
@@ -290,16 +281,10 @@ void Analysis::absorbGroundSpecks()
 		if (static_cast<int>(comp.size()) > p_.max_ground_speck_cells) return;
 		int votes[5] = {0, 0, 0, 0, 0};
 		for (size_t c : comp)
-		{
-			const int x = static_cast<int>(c % g_.width), y = static_cast<int>(c / g_.width);
-			for (int dy = -1; dy <= 1; ++dy)
-				for (int dx = -1; dx <= 1; ++dx)
-					if (g_.contains(x + dx, y + dy))
-					{
-						const uint8_t l = m.labels[g_.linear(x + dx, y + dy)];
-						if (l != code(Label::Ground) && l < 5) ++votes[l];
-					}
-		}
+			forEachNeighbour8(g_, c, [&](size_t n) {
+				const uint8_t l = m.labels[n];
+				if (l != code(Label::Ground) && l < 5) ++votes[l];
+			});
 		const int labelled = votes[code(Label::AboveGround)] + votes[code(Label::BelowGround)] + votes[code(Label::DropOffEdge)];
 		for (Label h : {Label::BelowGround, Label::AboveGround})
 			if (2 * votes[code(h)] > labelled + votes[code(Label::Unknown)])
@@ -314,27 +299,21 @@ void Analysis::lowerBlurNearBelow()
 	auto& m = out_.map;
 	const int k = std::max(1, static_cast<int>(std::lround(p_.lower_blur_m / g_.resolution_m)));
 	std::vector<int> dist(g_.cellCount(), -1);
-	std::vector<size_t> q;
+	std::vector<size_t> q, convert;
 	for (size_t c = 0; c < g_.cellCount(); ++c)
 		if (m.labels[c] == code(Label::BelowGround)) dist[c] = 0, q.push_back(c);
-	std::vector<size_t> convert;
 	for (size_t head = 0; head < q.size(); ++head)
 	{
 		const size_t c = q[head];
 		if (dist[c] >= k) continue;
-		const int x = static_cast<int>(c % g_.width), y = static_cast<int>(c / g_.width);
-		for (int dy = -1; dy <= 1; ++dy)
-			for (int dx = -1; dx <= 1; ++dx)
-			{
-				if (!g_.contains(x + dx, y + dy)) continue;
-				const size_t n = g_.linear(x + dx, y + dy);
-				if (dist[n] >= 0) continue;
-				const bool cut = cut_lower_[n] && m.labels[n] == code(Label::Ground);
-				if (!cut && !cols_.columns[n].empty()) continue;
-				dist[n] = dist[c] + 1;
-				q.push_back(n);
-				if (cut) convert.push_back(n);
-			}
+		forEachNeighbour8(g_, c, [&](size_t n) {
+			if (dist[n] >= 0) return;
+			const bool cut = cutOffLower(n);
+			if (!cut && !cols_.columns[n].empty()) return;
+			dist[n] = dist[c] + 1;
+			q.push_back(n);
+			if (cut) convert.push_back(n);
+		});
 	}
 	for (size_t c : convert) m.labels[c] = code(Label::BelowGround);
 }
