@@ -11,6 +11,7 @@ lsm_add_library(sim
     src/SensorSimulators.cpp
     src/GroundTruth.cpp
     src/DropOffs.cpp
+    src/DisparityTruth.cpp
     src/Simulator.cpp
     src/SimApp.cpp
     src/register.cpp

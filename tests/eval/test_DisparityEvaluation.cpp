@@ -73,12 +73,15 @@ TEST(DisparityEvaluation, BadPixelsOnHandMadeImages)
 	EXPECT_NEAR(all.badPercent(), 100.0 * 5 / 14, 1e-9);
 	EXPECT_NEAR(all.meanAbsErrorPx(), 7.9 / 12, 1e-6);
 	EXPECT_NEAR(all.coveragePercent(), 100.0 * 12 / 14, 1e-9);
+	// signed errors (estimate - truth), row by row: +.5 +1.5 0 | 0 +1 -1.1 | 0 +1.5 -.8 | 0 -1 +.5
+	EXPECT_NEAR(all.meanSignedErrorPx(), 2.1 / 12, 1e-6);
 
 	const DisparityScore nonocc = e.scoreBadPixels(handEstimate(), handGt(), handNonocc());
 	EXPECT_EQ(nonocc.evaluated, 7u);
 	EXPECT_EQ(nonocc.bad, 3u);
 	EXPECT_EQ(nonocc.missing, 1u);
 	EXPECT_NEAR(nonocc.meanAbsErrorPx(), (0.5 + 1.5 + 0 + 0 + 1.0 + 1.1) / 6, 1e-6);
+	EXPECT_NEAR(nonocc.meanSignedErrorPx(), (0.5 + 1.5 + 0 + 0 + 1.0 - 1.1) / 6, 1e-6);
 
 	const DisparityScore disc = e.scoreBadPixels(handEstimate(), handGt(), handDisc());
 	EXPECT_EQ(disc.evaluated, 4u);	// grey 128 is not evaluated
@@ -235,6 +238,7 @@ TEST_F(DisparityFiles, MiddleburyCommandOnAHandMadeScene)
 	EXPECT_NEAR(s["all"]["coverage_percent"].get<double>(), 100.0 * 12 / 14, 1e-9);
 	// 0.9 and 2.2 are stored as 230/256 and 563/256: the 1/256 rounding moves the sum by < 0.01.
 	EXPECT_NEAR(s["all"]["mae_px"].get<double>(), 7.9 / 12, 0.01 / 12);
+	EXPECT_NEAR(s["all"]["bias_px"].get<double>(), 2.1 / 12, 0.01 / 12);
 }
 
 /** A registered method of the test: every pixel gets `value_px` of its section. */

@@ -2,7 +2,7 @@
 //
 // JSON (Middlebury): {"form": "middlebury", "source": ..., "threshold_px": 1, "scenes": [{"scene",
 // "width", "height", "ndisp", "time_ms" (null for estimate files), "nonocc" | "all" | "disc":
-// {"bad_percent", "mae_px", "coverage_percent", "evaluated", "bad", "missing"}}], "mean": {
+// {"bad_percent", "mae_px", "bias_px", "coverage_percent", "evaluated", "bad", "missing"}}], "mean": {
 // "nonocc_bad_percent", "all_bad_percent", "disc_bad_percent", "time_ms"}} (means over scenes).
 // JSON (KITTI): {"form": "kitti", ..., "images": [{"image", "width", "height", "all": {...},
 // "noc": {...} | null}], "pooled": {"all": {...}, "noc": {...} | null}} (pooled over all pixels).
@@ -34,6 +34,7 @@ Json scoreJson(const DisparityScore& s)
 {
 	return Json{{"bad_percent", s.badPercent()},
 				{"mae_px", s.meanAbsErrorPx()},
+				{"bias_px", s.meanSignedErrorPx()},
 				{"coverage_percent", s.coveragePercent()},
 				{"evaluated", s.evaluated},
 				{"bad", s.bad},
@@ -45,14 +46,15 @@ void DisparityCommand::printMiddlebury(std::ostream& out, const std::vector<Scen
 {
 	out << "\n"
 		<< cell("scene", 12) << cell("size", 10) << cell("ndisp", 7) << cell("time_ms", 9) << cell("nonocc%", 9) << cell("all%", 9) << cell("disc%", 9)
-		<< cell("mae_px", 8) << "coverage%   (mae, coverage: nonocc)\n";
+		<< cell("mae_px", 8) << cell("bias_px", 9) << "coverage%   (mae, bias, coverage: nonocc)\n";
 	double sum[4] = {0, 0, 0, 0};
 	for (const SceneRow& r : rows)
 	{
 		const MiddleburyScores& s = r.run.scores;
 		out << cell(r.run.scene, 12) << cell(std::to_string(r.run.width) + "x" + std::to_string(r.run.height), 10) << cell(std::to_string(r.run.ndisp), 7)
 			<< cell(r.time_ms ? fmt("%.1f", *r.time_ms) : "-", 9) << cell(fmt("%.2f", s.nonocc.badPercent()), 9) << cell(fmt("%.2f", s.all.badPercent()), 9)
-			<< cell(fmt("%.2f", s.disc.badPercent()), 9) << cell(fmt("%.3f", s.nonocc.meanAbsErrorPx()), 8) << fmt("%.1f", s.nonocc.coveragePercent()) << "\n";
+			<< cell(fmt("%.2f", s.disc.badPercent()), 9) << cell(fmt("%.3f", s.nonocc.meanAbsErrorPx()), 8)
+			<< cell(fmt("%+.3f", s.nonocc.meanSignedErrorPx()), 9) << fmt("%.1f", s.nonocc.coveragePercent()) << "\n";
 		sum[0] += s.nonocc.badPercent(), sum[1] += s.all.badPercent(), sum[2] += s.disc.badPercent(), sum[3] += r.time_ms.value_or(0);
 	}
 	const double n = static_cast<double>(rows.size());

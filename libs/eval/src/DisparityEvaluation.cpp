@@ -44,8 +44,9 @@ DisparityScore score(const cv::Mat& est, const cv::Mat& gt, const cv::Mat& mask,
 				++s.missing, ++s.bad;
 				continue;
 			}
-			const double err = std::abs(static_cast<double>(e[c]) - g[c]);
+			const double signed_err = static_cast<double>(e[c]) - g[c], err = std::abs(signed_err);
 			s.abs_error_sum_px += err;
+			s.signed_error_sum_px += signed_err;
 			if (isBad(err, static_cast<double>(g[c]))) ++s.bad;
 		}
 	}
@@ -59,6 +60,7 @@ void DisparityScore::add(const DisparityScore& o)
 	bad += o.bad;
 	missing += o.missing;
 	abs_error_sum_px += o.abs_error_sum_px;
+	signed_error_sum_px += o.signed_error_sum_px;
 }
 
 DisparityScore DisparityEvaluation::scoreBadPixels(const cv::Mat& est, const cv::Mat& gt, const cv::Mat& mask) const

@@ -105,7 +105,9 @@ MiddleburyScene DisparityEvaluation::loadMiddleburyScene(const std::string& dir,
 	}
 	s.scale = infoValue(info, lines, 1, "scale", false);
 	s.ndisp = static_cast<int>(infoValue(info, lines, 2, "ndisp", true));
-	const cv::Mat gt8 = readImage(dir + "/groundtruth.png", cv::IMREAD_GRAYSCALE, "ground truth");
+	// 8-bit (Middlebury's own) or 16-bit (lsm-sim's, scale 256) grey; 0 = unknown either way
+	const cv::Mat gt8 = readImage(dir + "/groundtruth.png", cv::IMREAD_ANYDEPTH, "ground truth");
+	if (gt8.type() != CV_8UC1 && gt8.type() != CV_16UC1) throw std::runtime_error("ground truth '" + dir + "/groundtruth.png' is neither 8-bit nor 16-bit grey");
 	gt8.convertTo(s.gt_px, CV_32F, 1.0 / s.scale);
 	s.nonocc = readMask(dir + "/nonocc.png", gt8.size());
 	s.all = readMask(dir + "/all.png", gt8.size());

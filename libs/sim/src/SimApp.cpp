@@ -33,6 +33,9 @@ int runSimApp(const SimAppOptions& opt, std::ostream& out)
 		<< "lsm-sim: rawlog       " << r.rawlog << "\n"
 		<< "lsm-sim: images       " << r.images_dir << "\n"
 		<< "lsm-sim: ground truth " << r.gt_dir << " (labels.png, safety_map.yaml, safety_map.png, visible.png, trajectory.tum, dropoffs.json)\n";
+	if (r.disparity_frames > 0)
+		out << "lsm-sim: disparity    " << r.gt_dir << "/disparity (" << r.disparity_frames
+			<< " frames as Middlebury scenes: lsm-eval disparity --middlebury " << r.gt_dir << "/disparity --method sgbm)\n";
 	return 0;
 }
 }  // namespace lsm::sim

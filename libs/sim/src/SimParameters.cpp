@@ -125,7 +125,7 @@ void OdometryParams::saveToConfigFile(mrpt::config::CConfigFileBase& c, const st
 void GroundTruthParams::loadFromConfigFile(const mrpt::config::CConfigFileBase& cfg, const std::string& section)
 {
 	requireKnownKeys(cfg, section, {"cell_size_m", "robot_height_m", "clearance_margin_m", "max_step_m", "max_slope_deg", "obstacle_min_height_m",
-									"drop_min_m", "visible_range_m"});
+									"drop_min_m", "visible_range_m", "disparity_every_n"});
 	LSM_LOAD_PARAM(cell_size_m);
 	LSM_LOAD_PARAM(robot_height_m);
 	LSM_LOAD_PARAM(clearance_margin_m);
@@ -134,6 +134,7 @@ void GroundTruthParams::loadFromConfigFile(const mrpt::config::CConfigFileBase& 
 	LSM_LOAD_PARAM(obstacle_min_height_m);
 	LSM_LOAD_PARAM(drop_min_m);
 	LSM_LOAD_PARAM(visible_range_m);
+	LSM_LOAD_PARAM(disparity_every_n);
 	requireInRange(section, "cell_size_m", cell_size_m, 0.005, 1.0);
 	requirePositive(section, "robot_height_m", robot_height_m);
 	requireInRange(section, "clearance_margin_m", clearance_margin_m, 0, 2);
@@ -142,6 +143,7 @@ void GroundTruthParams::loadFromConfigFile(const mrpt::config::CConfigFileBase& 
 	requirePositive(section, "obstacle_min_height_m", obstacle_min_height_m);
 	requirePositive(section, "drop_min_m", drop_min_m);
 	requirePositive(section, "visible_range_m", visible_range_m);
+	requireInRange(section, "disparity_every_n", disparity_every_n, 0, 1000000);
 }
 
 void GroundTruthParams::saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const
@@ -154,6 +156,7 @@ void GroundTruthParams::saveToConfigFile(mrpt::config::CConfigFileBase& c, const
 	MRPT_SAVE_CONFIG_VAR_COMMENT(obstacle_min_height_m, "ABOVE_GROUND threshold [m]");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(drop_min_m, "BELOW_GROUND / drop-off threshold [m]");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(visible_range_m, "visibility range limit [m]");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(disparity_every_n, "every n-th stereo frame as a Middlebury scene in gt/disparity/ (0 = none)");
 }
 
 void SimParameters::load(const mrpt::config::CConfigFileBase& cfg)

@@ -15,6 +15,7 @@
 #include "lsm/core/Params.h"
 #include "lsm/core/RawlogWriter.h"
 #include "lsm/core/Trajectory.h"
+#include "lsm/sim/DisparityTruth.h"
 #include "lsm/sim/GroundTruth.h"
 #include "lsm/sim/Route.h"
 #include "lsm/sim/SensorSimulators.h"
@@ -171,6 +172,13 @@ SimResult Simulator::run(const std::string& out_dir, std::ostream* log)
 		char base[64];
 		std::snprintf(base, sizeof(base), "%s_%06d", sp.sensor_label.c_str(), e.index);
 		if (pendingWrite.valid()) pendingWrite.get();
+		const int every = p_.ground_truth.disparity_every_n;
+		if (every > 0 && e.index % every == 0)
+		{
+			writeMiddleburyScene((fs::path(res.gt_dir) / "disparity" / base).string(), imL, imR,
+								 disparityTruth(left.depth_z, right.depth_z, cam.fx(), sp.baseline_m));
+			++res.disparity_frames;
+		}
 		const std::string dir = res.images_dir;
 		const int q = sp.jpeg_quality;
 		obs->imageLeft.setExternalStorage(std::string(base) + "_left" + ext);

@@ -45,11 +45,15 @@ struct DisparityScore
 	size_t bad = 0;	 //!< of those: wrong or missing
 	size_t missing = 0;	 //!< of those: no estimate
 	double abs_error_sum_px = 0;  //!< sum of |d_est - d_gt| over the pixels with an estimate
+	double signed_error_sum_px = 0;	 //!< sum of d_est - d_gt over the pixels with an estimate
 
 	/** 100 * bad / evaluated (0 when nothing was evaluated). */
 	double badPercent() const { return evaluated ? 100.0 * static_cast<double>(bad) / static_cast<double>(evaluated) : 0.0; }
 	/** Mean |d_est - d_gt| over the evaluated pixels with an estimate [px] (0 when there is none). */
 	double meanAbsErrorPx() const { return evaluated > missing ? abs_error_sum_px / static_cast<double>(evaluated - missing) : 0.0; }
+	/** Mean d_est - d_gt over the evaluated pixels with an estimate [px]: a matcher's bias (negative:
+	 * too far). */
+	double meanSignedErrorPx() const { return evaluated > missing ? signed_error_sum_px / static_cast<double>(evaluated - missing) : 0.0; }
 	/** 100 * (evaluated - missing) / evaluated. */
 	double coveragePercent() const { return evaluated ? 100.0 * static_cast<double>(evaluated - missing) / static_cast<double>(evaluated) : 0.0; }
 	/** Pools another region's counts into this one. */

@@ -77,6 +77,7 @@ struct GroundTruthParams : mrpt::config::CLoadableOptions
 	double obstacle_min_height_m = 0.10;  //!< ABOVE_GROUND starts this far above the reachable surface
 	double drop_min_m = 0.10;  //!< a drop deeper than this makes BELOW_GROUND / DROP_OFF_EDGE
 	double visible_range_m = 10.0;	//!< cells seen beyond this range do not count as visible
+	int disparity_every_n = 0;	//!< every n-th stereo frame also as a Middlebury scene in gt/disparity/ (0 = none)
 
 	void loadFromConfigFile(const mrpt::config::CConfigFileBase& cfg, const std::string& section) override;
 	void saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const override;

@@ -23,6 +23,7 @@ struct SimResult
 {
 	std::string rawlog, images_dir, gt_dir;
 	int stereo_frames = 0, scans = 0, odometry = 0;
+	int disparity_frames = 0;  //!< frames written as Middlebury scenes to gt_dir/disparity/ ([ground_truth] disparity_every_n)
 	double seconds = 0;	 //!< wall time of the whole run
 	double render_fps = 0;	//!< stereo frames per second of wall time
 };
