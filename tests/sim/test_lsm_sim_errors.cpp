@@ -114,6 +114,7 @@ TEST_F(LsmSimErrors, BadSetNamesTheOverride)
 	expectFailure(scene, {"--set sterio/width=96: no section [sterio]", "sim.ini"}, "--frames 1 --set sterio/width=96");
 	expectFailure(scene, {"[stereo] widht", "unknown key"}, "--frames 1 --set stereo/widht=96");
 	expectFailure(scene, {"[stereo] hfov_deg", "170"}, "--frames 1 --set stereo/hfov_deg=170");
+	expectFailure(scene, {"[ground_truth] disparity_every_n", "-2"}, "--frames 1 --set ground_truth/disparity_every_n=-2");
 	expectFailure(scene, {"--set 'width=96': expected SECTION/KEY=VALUE"}, "--frames 1 --set width=96");
 	EXPECT_FALSE(std::filesystem::exists(path("out/t.rawlog")));
 }
