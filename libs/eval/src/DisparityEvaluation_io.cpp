@@ -106,18 +106,18 @@ MiddleburyScene DisparityEvaluation::loadMiddleburyScene(const std::string& dir,
 	s.scale = infoValue(info, lines, 1, "scale", false);
 	s.ndisp = static_cast<int>(infoValue(info, lines, 2, "ndisp", true));
 	// 8-bit (Middlebury's own) or 16-bit (lsm-sim's, scale 256) grey; 0 = unknown either way
-	const cv::Mat gt8 = readImage(dir + "/groundtruth.png", cv::IMREAD_ANYDEPTH, "ground truth");
-	if (gt8.type() != CV_8UC1 && gt8.type() != CV_16UC1) throw std::runtime_error("ground truth '" + dir + "/groundtruth.png' is neither 8-bit nor 16-bit grey");
-	gt8.convertTo(s.gt_px, CV_32F, 1.0 / s.scale);
-	s.nonocc = readMask(dir + "/nonocc.png", gt8.size());
-	s.all = readMask(dir + "/all.png", gt8.size());
-	s.disc = readMask(dir + "/disc.png", gt8.size());
+	const cv::Mat gt_raw = readImage(dir + "/groundtruth.png", cv::IMREAD_ANYDEPTH, "ground truth");
+	if (gt_raw.type() != CV_8UC1 && gt_raw.type() != CV_16UC1) throw std::runtime_error("ground truth '" + dir + "/groundtruth.png' is neither 8-bit nor 16-bit grey");
+	gt_raw.convertTo(s.gt_px, CV_32F, 1.0 / s.scale);
+	s.nonocc = readMask(dir + "/nonocc.png", gt_raw.size());
+	s.all = readMask(dir + "/all.png", gt_raw.size());
+	s.disc = readMask(dir + "/disc.png", gt_raw.size());
 	if (with_images)
 	{
 		s.left = readImage(dir + "/imL.png", cv::IMREAD_COLOR, "left image");
 		s.right = readImage(dir + "/imR.png", cv::IMREAD_COLOR, "right image");
-		if (s.left.size() != gt8.size() || s.right.size() != gt8.size())
-			throw std::runtime_error("images of '" + dir + "': imL.png " + sizeText(s.left) + ", imR.png " + sizeText(s.right) + ", groundtruth.png " + sizeText(gt8) +
+		if (s.left.size() != gt_raw.size() || s.right.size() != gt_raw.size())
+			throw std::runtime_error("images of '" + dir + "': imL.png " + sizeText(s.left) + ", imR.png " + sizeText(s.right) + ", groundtruth.png " + sizeText(gt_raw) +
 									 " (all must be equal)");
 	}
 	return s;
