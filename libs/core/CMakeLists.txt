@@ -2,6 +2,7 @@ lsm_add_library(core
   SOURCES
     src/Labels.cpp
     src/FileUtils.cpp
+    src/ImageFiles.cpp
     src/YamlHelpers.cpp
     src/SafetyMapFiles.cpp
     src/Trajectory.cpp
@@ -9,5 +10,5 @@ lsm_add_library(core
     src/Allocator.cpp
     src/RawlogWriter.cpp
     src/register.cpp
-  PUBLIC_DEPS mrpt::poses mrpt::containers mrpt::config mrpt::obs mrpt::io mrpt::serialization
-  PRIVATE_DEPS opencv_core opencv_imgcodecs opencv_imgproc)
+  PUBLIC_DEPS mrpt::poses mrpt::containers mrpt::config mrpt::obs mrpt::io mrpt::serialization opencv_core
+  PRIVATE_DEPS opencv_imgcodecs opencv_imgproc)

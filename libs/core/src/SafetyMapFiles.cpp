@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "lsm/core/FileUtils.h"
+#include "lsm/core/ImageFiles.h"
 #include "lsm/core/YamlHelpers.h"
 
 namespace fs = std::filesystem;
@@ -44,13 +45,7 @@ cv::Mat toImage(const GridGeometry& g, const std::vector<T>& v, int cvType, F&& 
 	return img;
 }
 
-void writePng(const std::string& path, const cv::Mat& img)
-{
-	writeFileAtomically(path, [&](const std::string& tmp) {
-		if (!cv::imwrite(tmp, img, {cv::IMWRITE_PNG_COMPRESSION, 3}))
-			throw std::runtime_error("cannot write image '" + path + "'");
-	});
-}
+void writePng(const std::string& path, const cv::Mat& img) { writeImageAtomically(path, img, {cv::IMWRITE_PNG_COMPRESSION, 3}); }
 
 cv::Mat readLayer(const std::string& path, int depth, const GridGeometry& g)
 {

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "lsm/core/FileUtils.h"
+#include "lsm/core/ImageFiles.h"
 #include "lsm/eval/DisparityEvaluation.h"
 #include "lsm/stereo/DisparityAlgorithm.h"
 
@@ -181,9 +182,7 @@ void DisparityEvaluation::writeDisparityPng(const std::string& path, const cv::M
 			const float v = d.at<float>(r, c);
 			out.at<uint16_t>(r, c) = !(v >= 0) ? 0 : static_cast<uint16_t>(std::clamp<double>(std::lround(v * 256.0), 1, 65535));
 		}
-	writeFileAtomically(path, [&](const std::string& tmp) {
-		if (!cv::imwrite(tmp, out)) throw std::runtime_error("cannot write disparity PNG '" + path + "'");
-	});
+	writeImageAtomically(path, out);
 }
 
 }  // namespace lsm::eval

@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "lsm/core/FileUtils.h"
+#include "lsm/core/ImageFiles.h"
 #include "lsm/maps/CMotionDropOffGrid.h"
 
 namespace lsm
@@ -37,12 +38,6 @@ cv::Mat colourImage(const GridGeometry& g, const std::vector<uint16_t>& counts, 
 	return img;
 }
 
-void writeImage(const std::string& path, const cv::Mat& img)
-{
-	writeFileAtomically(path, [&](const std::string& tmp) {
-		if (!cv::imwrite(tmp, img)) throw std::runtime_error("cannot write '" + path + "'");
-	});
-}
 }  // namespace
 
 void CMotionDropOffGrid::writeFiles(const std::string& dir) const
@@ -50,11 +45,11 @@ void CMotionDropOffGrid::writeFiles(const std::string& dir) const
 	ensureWritableDirectory(dir);
 	const std::filesystem::path d(dir);
 	const int thr = insertionOptions.drop_off_threshold;
-	writeImage((d / "motion_grid.png").string(), colourImage(geom_, counts_, thr, true));
+	writeImageAtomically((d / "motion_grid.png").string(), colourImage(geom_, counts_, thr, true));
 	cv::Mat raw(geom_.height, geom_.width, CV_16UC1);
 	for (int iy = 0; iy < geom_.height; ++iy)
 		for (int ix = 0; ix < geom_.width; ++ix) raw.at<uint16_t>(geom_.height - 1 - iy, ix) = counts_[geom_.linear(ix, iy)];
-	writeImage((d / "motion_counts.png").string(), raw);
+	writeImageAtomically((d / "motion_counts.png").string(), raw);
 	std::ostringstream y;
 	y.precision(9);
 	y << "# lsm motion drop-off grid (2008 paper §V): cell count = occluding edges that passed through it\n"

@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "lsm/core/FileUtils.h"
+#include "lsm/core/ImageFiles.h"
 #include "lsm/maps/CSafetyGridMap.h"
 
 namespace lsm
@@ -26,9 +27,7 @@ void writeCostmap(const std::string& dir, const SafetyMapData& m)
 			img.at<uint8_t>(g.height - 1 - iy, ix) = l == Label::Ground ? 254 : l == Label::Unknown ? 205 : 0;
 		}
 	const std::string pgm = (std::filesystem::path(dir) / "costmap.pgm").string();
-	writeFileAtomically(pgm, [&](const std::string& tmp) {
-		if (!cv::imwrite(tmp, img)) throw std::runtime_error("cannot write '" + pgm + "'");
-	});
+	writeImageAtomically(pgm, img);
 	std::ostringstream y;
 	y.precision(9);
 	y << "# ROS map_server occupancy map of an lsm safety map: ground free, unknown 205, hazards occupied\n"

@@ -2,11 +2,12 @@
 
 #include <cmath>
 #include <filesystem>
-#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgcodecs.hpp>  // IMWRITE_PNG_COMPRESSION
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
 #include "lsm/core/FileUtils.h"
+#include "lsm/core/ImageFiles.h"
 
 namespace fs = std::filesystem;
 
@@ -53,16 +54,6 @@ DisparityTruth disparityTruth(const cv::Mat& depth_left, const cv::Mat& depth_ri
 	return t;
 }
 
-namespace
-{
-void writePng(const std::string& path, const cv::Mat& img)
-{
-	writeFileAtomically(path, [&](const std::string& tmp) {
-		if (!cv::imwrite(tmp, img, {cv::IMWRITE_PNG_COMPRESSION, 1})) throw std::runtime_error("cannot write '" + path + "'");
-	});
-}
-}  // namespace
-
 void writeMiddleburyScene(const std::string& dir, const cv::Mat& left_bgr, const cv::Mat& right_bgr, const DisparityTruth& truth)
 {
 	fs::create_directories(dir);
@@ -73,17 +64,18 @@ void writeMiddleburyScene(const std::string& dir, const cv::Mat& left_bgr, const
 		for (int c = 0; c < d.cols; ++c)
 		{
 			const float v = d.at<float>(r, c);
-			// values that do not fit 16 bits (d >= 256 px) stay unknown
-			gt16.at<uint16_t>(r, c) = v > 0 && v < 255.99f ? static_cast<uint16_t>(std::lround(v * 256.0)) : 0;
-			if (v > 0 && v < 255.99f) max_d = std::max(max_d, static_cast<double>(v));
+			const bool fits = v > 0 && v < 255.99f;	 // d >= 256 px does not fit 16 bits: unknown
+			gt16.at<uint16_t>(r, c) = fits ? static_cast<uint16_t>(std::lround(v * 256.0)) : 0;
+			if (fits) max_d = std::max(max_d, static_cast<double>(v));
 		}
 	const cv::Mat all = gt16 > 0;
-	writePng(dir + "/imL.png", left_bgr);
-	writePng(dir + "/imR.png", right_bgr);
-	writePng(dir + "/groundtruth.png", gt16);
-	writePng(dir + "/all.png", all);
-	writePng(dir + "/nonocc.png", truth.nonocc & all);
-	writePng(dir + "/disc.png", truth.disc & all);
+	const std::vector<int> fast = {cv::IMWRITE_PNG_COMPRESSION, 1};
+	writeImageAtomically(dir + "/imL.png", left_bgr, fast);
+	writeImageAtomically(dir + "/imR.png", right_bgr, fast);
+	writeImageAtomically(dir + "/groundtruth.png", gt16, fast);
+	writeImageAtomically(dir + "/all.png", all, fast);
+	writeImageAtomically(dir + "/nonocc.png", truth.nonocc & all, fast);
+	writeImageAtomically(dir + "/disc.png", truth.disc & all, fast);
 	writeTextFileAtomically(dir + "/info.txt", "256\n" + std::to_string(std::max(1, static_cast<int>(std::ceil(max_d)))) + "\n");
 }
 }  // namespace lsm::sim
