@@ -26,7 +26,7 @@ RUNS=("bm|bm|config/stereo-bm.ini|" "sgbm|sgbm|config/build-cs.ini|")
 if "$BIN/lsm-eval" disparity --list-methods | grep -qx ss; then
   # Middlebury has no camera rig: SS fits general disparity planes (plane_model = disparity).
   # ss-middlebury: the Middlebury settings given in the comments of config/build-ss.ini (one set for all four scenes).
-  SS_MB="--set plane_model=disparity --set seg_k=60 --set seg_min_size=20 --set fit_inlier_px=0.5 --set fit_ransac_iterations=24 --set fit_max_samples=400 --set support_step_px=4 --set cost_sample_step=1 --set max_expansion_cycles=3 --set label_rings=0 --set stereo_cs/min_texture=0 --set stereo_cs/pad_left_border=true --set stereo_cs/uniqueness_ratio=20 --set min_valid_fraction=0"
+  SS_MB="--set plane_model=disparity --set seg_k=60 --set seg_min_size=20 --set fit_inlier_px=0.5 --set fit_ransac_iterations=24 --set fit_max_samples=400 --set support_step_px=4 --set cost_sample_step=1 --set max_expansion_cycles=3 --set label_rings=0 --set stereo_cs/min_texture=0 --set stereo_cs/pad_left_border=true --set stereo_cs/uniqueness_ratio=20 --set min_valid_fraction=0 --set refine_band_px=1"
   if [ -f "$SS_CONFIG" ]; then RUNS+=("ss|ss|${SS_CONFIG#"$ROOT/"}|--set plane_model=disparity" "ss-middlebury|ss|${SS_CONFIG#"$ROOT/"}|$SS_MB")
   else echo "disparity_results: ss is registered but $SS_CONFIG does not exist; skipping ss"; fi
 fi

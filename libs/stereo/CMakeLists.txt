@@ -13,6 +13,7 @@ lsm_add_library(stereo
     src/SegmentationStereo.cpp
     src/SegmentationStereo_params.cpp
     src/SegmentationStereo_planes.cpp
+    src/SegmentationStereo_refine.cpp
     src/register.cpp
   PUBLIC_DEPS lsm::core mrpt::obs mrpt::poses mrpt::config opencv_core
   PRIVATE_DEPS mrpt::vision mrpt::img opencv_imgproc opencv_calib3d opencv_ximgproc lsm::maxflow Threads::Threads)

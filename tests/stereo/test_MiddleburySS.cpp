@@ -40,6 +40,7 @@ SegmentationStereo::Parameters middleburyParameters()
 	p.cost_sample_step = 1;
 	p.label_rings = 0;	// every plane for every segment (the paper's energy)
 	p.max_expansion_cycles = 3;
+	p.refine_band_px = 1;  // step (vii): 4.00 / 0.45 / 6.21 / 4.27 % without
 	return p;
 }
 
@@ -61,8 +62,8 @@ TEST_P(MiddleburySS, BadPixelRateBelowBound)
 	EXPECT_LT(bad, bad_cs);
 }
 
-// Measured: 4.00 / 0.45 / 6.21 / 4.27 % (SGBM start 5.80 / 2.15 / 10.27 / 7.38 %); SGM published 3.26 / 1.00 / 6.02 / 3.06 %.
-INSTANTIATE_TEST_SUITE_P(Scenes, MiddleburySS, ::testing::Values(Case{"tsukuba", 4.5}, Case{"venus", 0.7}, Case{"teddy", 6.8}, Case{"cones", 4.8}),
+// Measured: 3.26 / 0.36 / 6.04 / 3.72 % (SGBM start 5.80 / 2.15 / 10.27 / 7.38 %); SGM published 3.26 / 1.00 / 6.02 / 3.06 %.
+INSTANTIATE_TEST_SUITE_P(Scenes, MiddleburySS, ::testing::Values(Case{"tsukuba", 3.6}, Case{"venus", 0.55}, Case{"teddy", 6.5}, Case{"cones", 4.1}),
 						 [](const ::testing::TestParamInfo<Case>& i) { return std::string(i.param.scene); });
 
 }  // namespace lsm::stereo

@@ -310,6 +310,56 @@ TEST(SegmentationStereo, CandidateSetCollapsingToOnePlane)
 	EXPECT_EQ(ss->lastTimes().expansion_moves, 0);
 }
 
+TEST(SegmentationStereo, BoundaryRefinementGivesAStraddledStripItsOwnPlane)
+{
+	// A reddish textured square at disparity 12 over a bluish textured background at 4. The hand-made
+	// segmentation lets the square's segment run 2 px past its right edge into the background
+	// (visible in both views there). Refinement within 2 px hands those columns back to the
+	// background's plane; the square keeps its own up to its edge; with band 0 nothing moves.
+	constexpr int W = 96, H = 64, c0 = 30, c1 = 60, r0 = 16, r1 = 48, strip = 2;
+	const cv::Mat fg = testdata::randomTexture(W + 16, H, 1.0, 30, 3), bg = testdata::randomTexture(W + 16, H, 1.0, 30, 4);
+	auto paint = [](uint8_t v, bool red) { return red ? cv::Vec3b(60, 80, v) : cv::Vec3b(v, 90, 50); };
+	cv::Mat left(H, W, CV_8UC3), right(H, W, CV_8UC3), labels(H, W, CV_32SC1);
+	for (int r = 0; r < H; ++r)
+		for (int c = 0; c < W; ++c)
+		{
+			const bool rows = r >= r0 && r < r1;
+			const bool in_fg = rows && c >= c0 && c < c1;
+			left.at<cv::Vec3b>(r, c) = in_fg ? paint(fg.at<uint8_t>(r, c), true) : paint(bg.at<uint8_t>(r, c), false);
+			// right column x sees the square where x + 12 lies on it, else the background at x + 4
+			const bool fg_right = rows && c + 12 >= c0 && c + 12 < c1;
+			right.at<cv::Vec3b>(r, c) = fg_right ? paint(fg.at<uint8_t>(r, c + 12), true) : paint(bg.at<uint8_t>(r, c + 4), false);
+			labels.at<int>(r, c) = rows && c >= c0 && c < c1 + strip ? 1 : 0;
+		}
+	std::vector<SegmentationStereo::SegmentPlane> planes(2);
+	planes[0].kind = planes[1].kind = PlaneKind::General;
+	planes[0].disparity.e = 4;
+	planes[1].disparity.e = 12;
+	ss::CostModel cost;
+	cost.width = W;
+	cost.max_disparity = 32;
+	const cv::Mat initial(H, W, CV_32FC1, cv::Scalar(-1));	// no initial term
+	cv::Mat source;
+	ss::refineBoundaries(labels, planes, left, right, initial, cost, 0, 6, 2, 40, source);
+	EXPECT_EQ(cv::countNonZero(source != labels), 0);
+	ss::refineBoundaries(labels, planes, left, right, initial, cost, strip, 6, 2, 40, source);
+	int strip_fixed = 0, square_kept = 0;
+	for (int r = r0; r < r1; ++r)
+	{
+		for (int c = c1; c < c1 + strip; ++c) strip_fixed += source.at<int>(r, c) == 0;
+		for (int c = c1 - strip; c < c1; ++c) square_kept += source.at<int>(r, c) == 1;
+	}
+	EXPECT_EQ(strip_fixed, strip * (r1 - r0));
+	EXPECT_EQ(square_kept, strip * (r1 - r0));
+	// pixels far from any boundary never move
+	EXPECT_EQ(source.at<int>(32, 45), 1);
+	EXPECT_EQ(source.at<int>(5, 5), 0);
+	// a segment without a plane neither gives nor takes one
+	planes[0].kind = PlaneKind::None;
+	ss::refineBoundaries(labels, planes, left, right, initial, cost, strip, 6, 2, 40, source);
+	EXPECT_EQ(cv::countNonZero(source != labels), 0);
+}
+
 TEST(SegmentationStereo, ContractViolations)
 {
 	const auto sc = testdata::renderTwoPlaneScene(160, 120);
@@ -364,12 +414,17 @@ TEST(SegmentationStereo, ParametersAndFactory)
 	bad("initial_section", "stereo_ss");
 	bad("min_valid_fraction", "1.5");
 	bad("fit_facing_graze_deg", "95");
+	bad("refine_band_px", "-1");
+	bad("refine_step_px", "7");	 // more than refine_radius_px (6)
+	bad("refine_colour_sigma", "0");
 	mrpt::config::CConfigFileMemory facing;
 	facing.write("stereo_ss", "fit_facing_graze_deg", 30);
 	SegmentationStereo::Parameters pf;
 	pf.loadFromConfigFile(facing, "stereo_ss");
 	EXPECT_EQ(pf.fit_facing_graze_deg, 30);
 	EXPECT_EQ(from_file.fit_facing_graze_deg, defaults.fit_facing_graze_deg);
+	EXPECT_EQ(from_file.refine_band_px, defaults.refine_band_px);
+	EXPECT_EQ(from_file.refine_radius_px, defaults.refine_radius_px);
 }
 
 }  // namespace lsm::stereo

@@ -106,7 +106,7 @@ void SegmentationStereo::compute(const cv::Mat& left_in, const cv::Mat& right_in
 	cost.initial_truncation_px = static_cast<float>(p_.initial_truncation_px);
 	const auto plane_of_segment = buildPlaneSet(left, right);
 	const auto label_of = labelSegments(left, right, plane_of_segment);
-	writeOutputs(label_of, disparity_px);
+	writeOutputs(label_of, left, right, disparity_px);
 	times_.total_ms = msSince(t_start);
 }
 
@@ -175,9 +175,9 @@ std::vector<int> SegmentationStereo::labelSegments(const cv::Mat& left, const cv
 	return label_of;
 }
 
-void SegmentationStereo::writeOutputs(const std::vector<int>& label_of, cv::Mat& disparity_px)
+void SegmentationStereo::writeOutputs(const std::vector<int>& label_of, const cv::Mat& left, const cv::Mat& right, cv::Mat& disparity_px)
 {
-	const auto t0 = Clock::now();
+	auto t0 = Clock::now();
 	const auto& table = impl_->table;
 	const int W = labels_.cols, H = labels_.rows;
 	const double max_d = impl_->cost.max_disparity;
@@ -199,10 +199,16 @@ void SegmentationStereo::writeOutputs(const std::vector<int>& label_of, cv::Mat&
 			}
 			segment_planes_[s] = {c.kind, c.disparity, c.world};
 		}
+	{
+		const auto t1 = Clock::now();
+		ss::refineBoundaries(labels_, segment_planes_, left, right, initial_disp_, impl_->cost, p_.refine_band_px, p_.refine_radius_px,
+							 p_.refine_step_px, p_.refine_colour_sigma, source_);
+		times_.refine_ms = msSince(t1);
+	}
 	disparity_px.create(H, W, CV_32FC1);
 	kind_mask_.create(H, W, CV_8UC1);
 	lsm::parallelFor(H, [&](int r) {
-		const int* l = labels_.ptr<int>(r);
+		const int* l = source_.ptr<int>(r);
 		float* d = disparity_px.ptr<float>(r);
 		uint8_t* k = kind_mask_.ptr<uint8_t>(r);
 		for (int c = 0; c < W; ++c)
@@ -214,7 +220,7 @@ void SegmentationStereo::writeOutputs(const std::vector<int>& label_of, cv::Mat&
 			k[c] = ok ? static_cast<uint8_t>(sp.kind) : 0;
 		}
 	});
-	times_.output_ms = msSince(t0);
+	times_.output_ms = msSince(t0) - times_.refine_ms;
 }
 
 }  // namespace lsm::stereo

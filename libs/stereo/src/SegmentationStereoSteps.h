@@ -81,4 +81,12 @@ std::vector<double> segmentCosts(const SegmentTable& t, const std::vector<Candid
 std::vector<std::vector<int>> localLabels(const SegmentTable& t, const std::vector<int>& plane_of_segment, const std::vector<Candidate>& planes,
 										  int rings, int top_support);
 
+/** Step 7 (not in the paper; Parameters::refine_band_px): per pixel, the segment whose plane it
+ * takes. A pixel whose own segment has a plane and lies within `band` px of other segments with
+ * planes takes, of those planes and its own (at most 8), the one of least adaptive-weight window
+ * cost (window of radius `radius`, every `step`-th row and column); every other pixel keeps its
+ * own segment. band 0: `source` = `labels`. */
+void refineBoundaries(const cv::Mat& labels, const std::vector<SegmentationStereo::SegmentPlane>& planes, const cv::Mat& left, const cv::Mat& right,
+					  const cv::Mat& initial, const CostModel& cost, int band, int radius, int step, double colour_sigma, cv::Mat& source);
+
 }  // namespace lsm::stereo::ss

@@ -13,7 +13,8 @@ void SegmentationStereo::Parameters::loadFromConfigFile(const mrpt::config::CCon
 					  "fit_ransac_iterations", "fit_irls_iterations", "fit_min_pixels", "fit_min_inlier_fraction", "fit_max_samples", "fit_facing_graze_deg", "horizontal_min_m",
 					  "horizontal_max_m", "horizontal_step_m", "fronto_step_px", "cluster_height_m", "cluster_angle_deg", "cluster_distance_m",
 					  "cluster_disparity_px", "cluster_slope", "support_threshold", "support_step_px", "cost_truncation", "outside_cost", "initial_weight", "initial_truncation_px",
-					  "cost_sample_step", "smoothness_weight", "max_expansion_cycles", "label_rings", "label_top_support", "min_valid_fraction", "min_view_angle_deg"});
+					  "cost_sample_step", "smoothness_weight", "max_expansion_cycles", "label_rings", "label_top_support", "min_valid_fraction", "min_view_angle_deg",
+					  "refine_band_px", "refine_radius_px", "refine_step_px", "refine_colour_sigma"});
 	LSM_LOAD_PARAM(initial_method);
 	LSM_LOAD_PARAM(initial_section);
 	LSM_LOAD_PARAM(plane_model);
@@ -50,6 +51,10 @@ void SegmentationStereo::Parameters::loadFromConfigFile(const mrpt::config::CCon
 	LSM_LOAD_PARAM(label_top_support);
 	LSM_LOAD_PARAM(min_valid_fraction);
 	LSM_LOAD_PARAM(min_view_angle_deg);
+	LSM_LOAD_PARAM(refine_band_px);
+	LSM_LOAD_PARAM(refine_radius_px);
+	LSM_LOAD_PARAM(refine_step_px);
+	LSM_LOAD_PARAM(refine_colour_sigma);
 	validate(section);
 }
 
@@ -95,6 +100,10 @@ void SegmentationStereo::Parameters::validate(const std::string& section) const
 	requireInRange(section, "label_top_support", label_top_support, 0, 10000);
 	requireInRange(section, "min_valid_fraction", min_valid_fraction, 0, 1);
 	requireInRange(section, "min_view_angle_deg", min_view_angle_deg, 0, 90);
+	requireInRange(section, "refine_band_px", refine_band_px, 0, 16);
+	requireInRange(section, "refine_radius_px", refine_radius_px, 1, 10);
+	requireInRange(section, "refine_step_px", refine_step_px, 1, refine_radius_px);
+	requireInRange(section, "refine_colour_sigma", refine_colour_sigma, 1, 765);
 }
 
 void SegmentationStereo::Parameters::saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const
@@ -134,6 +143,10 @@ void SegmentationStereo::Parameters::saveToConfigFile(mrpt::config::CConfigFileB
 	MRPT_SAVE_CONFIG_VAR_COMMENT(label_rings, "label pruning: planes of segments within this many adjacency steps; 0 = all planes");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(label_top_support, "... plus this many best-supported planes");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(min_view_angle_deg, "world: vertical planes seen at less than this angle from the line of sight get no estimate; 0 = off");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(refine_band_px, "pixels this close to another segment choose among the planes nearby by a window cost; 0 = off");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(refine_radius_px, "that window's radius [px]");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(refine_step_px, "the window's every n-th row and column");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(refine_colour_sigma, "colour difference (RGB summed) at which a window pixel's weight falls to 1/e");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(min_valid_fraction, "segments with fewer valid initial disparities get no estimate; 0 = all get a plane");
 }
 

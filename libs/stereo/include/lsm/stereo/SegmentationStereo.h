@@ -117,6 +117,20 @@ class SegmentationStereo : public DisparityAlgorithm
 		double min_view_angle_deg = 0;
 		double min_valid_fraction = 0;	//!< segments with a smaller fraction of valid initial disparities get no estimate (0 = every segment gets its plane, the paper), [0, 1]
 		/** @} */
+		/** @name Step 7 (not in the paper): boundary refinement @{
+		 * A segment that straddles a depth edge gives its pixels on the far side the near plane
+		 * (foreground fattening), or the other way round. Each pixel within refine_band_px of another
+		 * segment takes, among the output planes of the segments within that distance, the one of
+		 * least window cost: sum over the (2 refine_radius_px + 1)^2 window (every refine_step_px-th
+		 * row and column) of w(q) (CostModel
+		 * pixel cost + the initial-disparity term), w(q) = exp(-|I_L(q) - I_L(p)| / refine_colour_sigma)
+		 * (adaptive support weights, Yoon & Kweon 2006: the window counts pixels of p's colour,
+		 * so of p's surface). */
+		int refine_band_px = 0;	 //!< [0, 16]; 0 = off
+		int refine_radius_px = 6;  //!< [1, 10]
+		int refine_step_px = 2;	 //!< [1, refine_radius_px]
+		double refine_colour_sigma = 40;  //!< [1, 765]
+		/** @} */
 
 		void loadFromConfigFile(const mrpt::config::CConfigFileBase& cfg, const std::string& section) override;
 		void saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const override;
@@ -148,7 +162,7 @@ class SegmentationStereo : public DisparityAlgorithm
 	struct StepTimes
 	{
 		double segmentation_ms = 0, initial_disparity_ms = 0, segments_ms = 0, plane_fit_ms = 0, clustering_support_ms = 0, cost_ms = 0,
-			   graph_cut_ms = 0, output_ms = 0, total_ms = 0;
+			   graph_cut_ms = 0, refine_ms = 0, output_ms = 0, total_ms = 0;
 		int segments = 0, fitted = 0, candidates = 0, planes = 0, expansion_moves = 0;
 	};
 
@@ -180,14 +194,14 @@ class SegmentationStereo : public DisparityAlgorithm
 	std::vector<int> buildPlaneSet(const cv::Mat& left, const cv::Mat& right);
 	/** Step (vi): the plane index of each segment (-1 for all when planes_ is empty). */
 	std::vector<int> labelSegments(const cv::Mat& left, const cv::Mat& right, const std::vector<int>& plane_of_segment);
-	/** Disparity, kind mask and segment planes of a labelling. */
-	void writeOutputs(const std::vector<int>& label_of, cv::Mat& disparity_px);
+	/** Disparity, kind mask and segment planes of a labelling (with step 7's boundary refinement). */
+	void writeOutputs(const std::vector<int>& label_of, const cv::Mat& left, const cv::Mat& right, cv::Mat& disparity_px);
 
 	Parameters p_;
 	std::unique_ptr<DisparityAlgorithm> initial_;
 	std::optional<StereoRig> rig_;
 	std::unique_ptr<Impl> impl_;
-	cv::Mat labels_, kind_mask_, initial_disp_;
+	cv::Mat labels_, kind_mask_, initial_disp_, source_;
 	std::vector<SegmentPlane> segment_planes_;
 	std::vector<Candidate> planes_;
 	StepTimes times_;
