@@ -156,6 +156,11 @@ TEST(CEvidenceVoxelMap, RecentreKeepsWorldContent)
 	EXPECT_NEAR(m.geometry().x0, -6.0, 1e-9);
 	EXPECT_NEAR(m.geometry().y0, -8.0, 1e-9);
 	EXPECT_EQ(ev(m, H, p), 1.0f);
+	// with a move distance (lsm-build's window_recentre_m) it follows within 0.5 m
+	EXPECT_FALSE(m.recentre(-0.55, -3.0, 0.5));
+	ASSERT_TRUE(m.recentre(-0.5, -3.0, 0.5));
+	EXPECT_NEAR(m.geometry().x0, -5.5, 1e-9);
+	EXPECT_EQ(ev(m, H, p), 1.0f);
 }
 
 TEST(CEvidenceVoxelMap, SerializationRoundTripKeepsEvidenceAndDecayState)

@@ -267,6 +267,27 @@ TEST(CLogOddsVoxelMap, RecentreKeepsWorldContent)
 	EXPECT_EQ(voxelsWith(m, 14).size(), 1u);
 }
 
+TEST(CLogOddsVoxelMap, RecentreWithAMoveDistanceFollowsClosely)
+{
+	// min_move_m = 0.5 (lsm-build's [build] window_recentre_m): 0.45 m off centre stays (9 voxels
+	// of 5 cm), 0.5 m moves (10 voxels), along either axis, and the centre lands on the point
+	CLogOddsVoxelMap m;
+	const TPoint3Df p(3.0f, 1.0f, 0.5f);
+	m.insertPointCloud({p}, TPoint3D(0, 0, 1.2));
+	EXPECT_FALSE(m.recentre(0.45, -0.45, 0.5));
+	ASSERT_TRUE(m.recentre(0.5, 0.0, 0.5));
+	EXPECT_NEAR(m.geometry().x0, -4.5, 1e-9);
+	EXPECT_NEAR(m.geometry().y0, -5.0, 1e-9);
+	ASSERT_TRUE(m.recentre(0.5, -0.5, 0.5));
+	EXPECT_NEAR(m.geometry().y0, -5.5, 1e-9);
+	EXPECT_FALSE(m.recentre(0.5, -0.5, 0.0));  // at the centre: nothing to move, whatever the distance
+	const auto& g = m.geometry();
+	EXPECT_EQ(m.logOdds(g.toIx(p.x), g.toIy(p.y), g.toIz(p.z)), 14);
+	// a negative distance is the quarter window
+	EXPECT_FALSE(m.recentre(2.9, -0.5, -1.0));
+	EXPECT_TRUE(m.recentre(3.0, -0.5, -1.0));
+}
+
 TEST(CLogOddsVoxelMap, RecentreInEveryDirectionKeepsEachVoxelAtItsWorldPosition)
 {
 	// Brute-force reference: every voxel of the moved window holds what the old window held at the

@@ -181,11 +181,11 @@ std::string CEvidenceVoxelMap::asString() const
 						countOccupied(EvidenceGrid::Horizontal), countOccupied(EvidenceGrid::Vertical));
 }
 
-bool CEvidenceVoxelMap::recentre(double x, double y)
+bool CEvidenceVoxelMap::recentre(double x, double y, double min_move_m)
 {
 	auto& g = geom_;
 	int sx = 0, sy = 0;
-	if (!detail::windowShift(g, x, y, sx, sy)) return false;
+	if (!detail::windowShift(g, x, y, min_move_m, sx, sy)) return false;
 	detail::shiftVoxels(horizontal_, g, sx, sy);
 	detail::shiftVoxels(vertical_, g, sx, sy);
 	g.x0 += sx * g.resolution_m;

@@ -195,12 +195,11 @@ size_t CLogOddsVoxelMap::insertPointCloud(const std::vector<mrpt::math::TPoint3D
 	return hit_voxels.size();
 }
 
-bool CLogOddsVoxelMap::recentre(double x, double y)
+bool CLogOddsVoxelMap::recentre(double x, double y, double min_move_m)
 {
 	auto& g = geom_;
 	int sx = 0, sy = 0;
-	// Move only when the robot is more than a quarter window from the centre (amortized cost).
-	if (!detail::windowShift(g, x, y, sx, sy)) return false;
+	if (!detail::windowShift(g, x, y, min_move_m, sx, sy)) return false;
 	detail::shiftVoxels(cells_, g, sx, sy);
 	detail::shiftVoxels(weights_, g, sx, sy);
 	detail::shiftVoxels(offsets_, g, sx, sy, 3);

@@ -55,13 +55,17 @@ inline void dumpVoxelWindow(std::ostream& out, double size_x_m, double size_y_m,
 		<< "\nresolution_m = " << resolution_m << "\n";
 }
 
-/** The whole-voxel shift (sx, sy) that brings (x, y) near the window's centre; false (no move) while
- * the point is within a quarter window of it (amortized cost). */
-inline bool windowShift(const VoxelGridGeometry& g, double x, double y, int& sx, int& sy)
+/** The whole-voxel shift (sx, sy) that brings (x, y) to the window's centre; false (no move) while
+ * the point is less than `min_move_m` from it along both axes (a negative value: a quarter window,
+ * the amortized default). */
+inline bool windowShift(const VoxelGridGeometry& g, double x, double y, double min_move_m, int& sx, int& sy)
 {
 	sx = static_cast<int>(std::lround((x - (g.x0 + 0.5 * g.nx * g.resolution_m)) / g.resolution_m));
 	sy = static_cast<int>(std::lround((y - (g.y0 + 0.5 * g.ny * g.resolution_m)) / g.resolution_m));
-	return std::abs(sx) >= g.nx / 4 || std::abs(sy) >= g.ny / 4;
+	if (sx == 0 && sy == 0) return false;
+	if (min_move_m < 0) return std::abs(sx) >= g.nx / 4 || std::abs(sy) >= g.ny / 4;
+	const int step = std::max(1, static_cast<int>(std::lround(min_move_m / g.resolution_m)));
+	return std::abs(sx) >= step || std::abs(sy) >= step;
 }
 
 /** Moves one per-voxel array (`per_voxel` entries per voxel) by (sx, sy) voxels: new voxel ix takes

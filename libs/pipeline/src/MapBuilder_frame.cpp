@@ -115,13 +115,13 @@ void MapBuilder::stereoFrame(const Prepared& prep, const mrpt::poses::CPose3D& T
 		auto& kinds = impl_->kinds;
 		kinds.resize(pts.pixels.size());
 		for (size_t i = 0; i < pts.pixels.size(); ++i) kinds[i] = kind.empty() ? 0 : kind.ptr<uint8_t>()[pts.pixels[i]];
-		evidence_->recentre(cx, cy);
+		evidence_->recentre(cx, cy, p_.window_recentre_m);
 		evidence_->insertFrame(pts.points, kinds);
 	}
 	else
 	{
 		StageTimer::Scope s(timer_, "voxel_insert");
-		voxels_->recentre(cx, cy);
+		voxels_->recentre(cx, cy, p_.window_recentre_m);
 		voxels_->insertPointCloud(pts.points, mrpt::math::TPoint3D(pts.origin.x, pts.origin.y, pts.origin.z));
 	}
 	sum_points_ += static_cast<double>(pts.size());

@@ -102,10 +102,10 @@ class CEvidenceVoxelMap : public mrpt::maps::CMetricMap
 	 * skipped. Returns the number of cell increments (at most one per cell and grid). */
 	size_t insertFrame(const std::vector<mrpt::math::TPoint3Df>& points_map, const std::vector<uint8_t>& kinds);
 	size_t insertFrame(const mrpt::maps::CPointsMap& points_map, const std::vector<uint8_t>& kinds);
-	/** Moves the window so that (x, y) is near its centre, in whole cells, once the robot is more
-	 * than a quarter window off centre (as CLogOddsVoxelMap): cells that stay keep their evidence,
-	 * new ones start at zero. Returns true if it moved. */
-	bool recentre(double x, double y);
+	/** Moves the window so that (x, y) is at its centre, in whole cells, once (x, y) is at least
+	 * `min_move_m` off centre along x or y (negative: a quarter window; as CLogOddsVoxelMap): cells
+	 * that stay keep their evidence, new ones start at zero. Returns true if it moved. */
+	bool recentre(double x, double y, double min_move_m = -1.0);
 	/** @} */
 
 	// CMetricMap interface

@@ -114,9 +114,10 @@ class CLogOddsVoxelMap : public mrpt::maps::CMetricMap
 	/** Inserts one time step of points (map frame) seen from `sensor_map`. Returns the number of
 	 * points used (after range limit and decorrelation). */
 	size_t insertPointCloud(const std::vector<mrpt::math::TPoint3Df>& points_map, const mrpt::math::TPoint3D& sensor_map);
-	/** Moves the window so that (x, y) is near its centre, in whole voxels: voxels that stay keep
+	/** Moves the window so that (x, y) is at its centre, in whole voxels, once (x, y) is at least
+	 * `min_move_m` off centre along x or y (negative: a quarter window): voxels that stay keep
 	 * their content, new ones start unknown. Returns true if it moved. */
-	bool recentre(double x, double y);
+	bool recentre(double x, double y, double min_move_m = -1.0);
 	/** @} */
 
 	// CMetricMap interface
