@@ -127,18 +127,29 @@ print("""## Reading the numbers (CS, December 2026)
   below the reference) level ground cut off from the robot. Those within 0.1 m of BELOW_GROUND now
   take it (`lower_blur_m`, December 22): auditorium's FN 26.5 -> 19.1 %, stairs 10.7 -> 4.1,
   plants 8.4 -> 6.0, the average 11.4 -> 8.9, at a cost of 1.3 points of TN (fence 51.9 -> 48.4).
-  Auditorium's remaining FN is mostly its seating floor taken for level ground where no BELOW_GROUND
-  cell is near (the lower side seen only far away).
+  Auditorium's remaining FN is mostly its seating floor and foyer taken for level ground where no
+  BELOW_GROUND cell is near (the lower side seen only far away). Since the local window reaches
+  10 m ahead (below) more of the far foyer is seen at all; unknown before, it counted as marked
+  unsafe, and part of it now reads as floor: auditorium's FN 19.1 -> 23.7 %, the average 8.9 -> 9.5.
 - **Drop-offs**: every one of at least 0.10 m has BELOW_GROUND or DROP_OFF_EDGE cells within
-  0.15 m of its lip except ramp's 0.77 m drop (at the landing's far end, 7 m beyond the route's end,
-  behind the railing) and plants' lateral 0.15 m drop. Plants' hung on one lip cell at 0.11 m; since
-  the voxels' mean points are exact (December 21, a speed change: the mean was rounded after every
-  point, which froze it) the nearest marked cell is 0.25 m away. Along that drop the map has a
-  strip of GROUND and then of ABOVE_GROUND (the blurred riser) on the lower side before the
-  BELOW_GROUND cells, so no DROP_OFF_EDGE is placed on the lip; cs+md marks it (the motion cue).
-  Drop-off edges are also found across a lip's descending blur since December 21 (README,
-  lsm-build): more lip points with an unsafe cell within 0.15 m (stairs 4 -> 10 of 10, sidewalk's
-  second drop 1 -> 10 of 32), the cell metrics unchanged to 0.1.
+  0.15 m of its lip, ramp's 0.77 m drop (at the landing's far end, 7 m beyond the route's end,
+  behind the railing; 4 of 4 lip points, first at 9.6 m) and plants' lateral 0.15 m drop (4 of 68
+  points) included. Until December 22 the local window, 10 m long and centred 4 m ahead, moved only
+  when the robot was a quarter window (2.5 m) off, so it reached 6.5-9 m ahead and a lip was marked
+  when it came into the window: the 0.77 m drop was never in it while seen. Centred 5 m ahead and
+  moved every 0.5 m (`[build] window_ahead_m`, `window_recentre_m`), it reaches 10 m, the truth's
+  visibility range: latency of the drop-offs (cs) ramp 12 / -, auditorium 4 / 135, fence 55,
+  stairs 77 frames -> 12 / 17, 4 / 62, 9, 3; median latency of unsafe cells ramp 57 -> 14,
+  auditorium 69 -> 13, fence 64 -> 27 frames. The points seen 8-10 m away carry that gain and also
+  the regression: limiting them to 8 m keeps the latency as before (stairs 65, fence 56 frames).
+  Sidewalk's curb cut is the price: its lower half now joins the street (241 of its 600 cells
+  BELOW_GROUND, 586 GROUND before), and the median slope error of the cut's GROUND cells, half of
+  them now flat, went from 0.4 to 4.4 deg; the ramp scene's stays at 0.3. Along plants' drop the
+  map has a strip of GROUND and then of ABOVE_GROUND (the blurred riser) on the lower side before
+  the BELOW_GROUND cells, so it is marked late (138 frames, 4.5 m away); cs+md marks more of it
+  (the motion cue). Drop-off edges are also found across a lip's descending blur since December 21
+  (README, lsm-build): more lip points with an unsafe cell within 0.15 m (stairs 4 -> 10 of 10,
+  sidewalk's second drop 1 -> 10 of 32), the cell metrics unchanged to 0.1.
 - **Precision** is the main shortfall. PR counts cells, so it falls with the share of unsafe cells in
   the truth (the `Unsafe in truth` row): on sidewalk about 2 % of the scored cells are unsafe, so
   even a few per cent of safe cells marked unsafe (or left UNKNOWN) bring PR under 10 %, and the
@@ -165,8 +176,9 @@ print("""## Reading the numbers (CS, December 2026)
   range-weighted points (ramp 0.3 deg, sidewalk's curb cut 0.4 deg off; the top voxel's mean gave
   5 cm terraces, 7 deg off, and the ramp and its landing ABOVE_GROUND). The same change blurs a
   drop's lip outwards by a cell or two, which costs auditorium's 12-13 cm drops recall (70 -> 63 %).
-- **Latency** (median frames from first sight to the first correct unsafe label) is long on scenes
-  whose hazards are first seen far away (40-70 frames), short where they are seen close (4-9 frames).
+- **Latency** (median frames from first sight to the first correct unsafe label) is 3-14 frames on
+  five scenes and 27 / 42 on fence / plants, whose hazards are first seen far away and, in plants'
+  case, sideways (40-70 frames on four scenes before the window change above).
 - **SS+MD** (segmentation stereo, evidence grids, §VI rules, motion cue fused): the plane-based
   depth is far cleaner than CS's per-pixel SGBM on the floor (ramp: PR 86 / RC 94 against CS's
   65 / 99), but the §VI height bands have no reachability: the ramp's upper part and the sidewalk's
@@ -179,8 +191,10 @@ print("""## Reading the numbers (CS, December 2026)
   SS from PR 60.7 / RC 85.2 to 64.4 / 86.7 (paper style 66.4 / 83.7 -> 72.1 / 85.0): the sky no
   longer takes poles' planes (plants' stars of phantom obstacles), at the cost of later labels for
   far obstacles (fence's and plants' latency of unsafe cells). Which drop-offs SS marks within
-  0.15 m hangs on one or two lip cells: this run gains ramp's 0.35 m drop at 7.9 m and plants' and
-  loses stairs'.
+  0.15 m hangs on one or two lip cells: this run has ramp's 0.35 m drop at 7.9 m, fence's and
+  plants', and misses stairs', ramp's 0.77 m and sidewalk's second. The 10 m window (above) gave SS
+  TN 83.4 -> 84.0, PR 64.4 -> 65.6, FN 13.3 -> 13.9 and ramp's median unsafe-cell latency 51 -> 10
+  frames.
 - **Motion cue** (dense band alignment and parallax-scaled gates, December 15): it detects every
   frontal drop (6 of 6) and no lateral one, as in the paper, localized within 0.05 m except on
   sidewalk, with at most one false drop-off per sequence (the `cs+md` table). Sidewalk's frontal
