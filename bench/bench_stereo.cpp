@@ -207,11 +207,12 @@ BENCHMARK(BM_SS_Segmentation_Own)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 /** The whole SS compute at 640x480 with per-step means [ms] as counters. world: the rendered
  * ground + wall pair (robot rig, plane_model = world); else cones resized (plane_model = disparity). */
-void runSS(benchmark::State& st, bool world)
+void runSS(benchmark::State& st, bool world, int refine_band_px = 0)
 {
 	static const auto scene = lsm::stereo::testdata::renderTwoPlaneScene(kW, kH);
 	lsm::stereo::SegmentationStereo::Parameters p;
 	p.plane_model = world ? "world" : "disparity";
+	p.refine_band_px = refine_band_px;
 	lsm::stereo::SegmentationStereo ss(p, std::make_unique<CorrelationStereo>(CorrelationStereo::Matcher::SGBM, CorrelationStereo::Parameters()));
 	if (world) ss.setRig(scene.rig);
 	const cv::Mat& l = world ? scene.left : pair().left;
@@ -226,7 +227,7 @@ void runSS(benchmark::State& st, bool world)
 		const auto& t = ss.lastTimes();
 		sum.segmentation_ms += t.segmentation_ms, sum.initial_disparity_ms += t.initial_disparity_ms, sum.segments_ms += t.segments_ms;
 		sum.plane_fit_ms += t.plane_fit_ms, sum.clustering_support_ms += t.clustering_support_ms, sum.cost_ms += t.cost_ms;
-		sum.graph_cut_ms += t.graph_cut_ms, sum.output_ms += t.output_ms, ++n;
+		sum.graph_cut_ms += t.graph_cut_ms, sum.refine_ms += t.refine_ms, sum.output_ms += t.output_ms, ++n;
 	}
 	const auto& t = ss.lastTimes();
 	st.counters["cpu_ms_all_threads"] = 1000.0 * (std::clock() - cpu0) / CLOCKS_PER_SEC / n;  // process CPU time per frame
@@ -237,6 +238,7 @@ void runSS(benchmark::State& st, bool world)
 	st.counters["support_cluster_ms"] = sum.clustering_support_ms / n;
 	st.counters["cost_ms"] = sum.cost_ms / n;
 	st.counters["graph_cut_ms"] = sum.graph_cut_ms / n;
+	st.counters["refine_ms"] = sum.refine_ms / n;	 // step 7, 0 unless refine_band_px > 0
 	st.counters["output_ms"] = sum.output_ms / n;
 	st.counters["segments"] = t.segments;
 	st.counters["planes"] = t.planes;
@@ -246,6 +248,9 @@ void BM_SS_World(benchmark::State& st) { runSS(st, true); }
 BENCHMARK(BM_SS_World)->Unit(benchmark::kMillisecond)->UseRealTime();
 void BM_SS_Disparity(benchmark::State& st) { runSS(st, false); }
 BENCHMARK(BM_SS_Disparity)->Unit(benchmark::kMillisecond)->UseRealTime();
+/** BM_SS_Disparity with step 7, boundary refinement (refine_band_px = 1, the Middlebury setting). */
+void BM_SS_Disparity_Refine(benchmark::State& st) { runSS(st, false, 1); }
+BENCHMARK(BM_SS_Disparity_Refine)->Unit(benchmark::kMillisecond)->UseRealTime();
 }  // namespace
 
 BENCHMARK_MAIN();
