@@ -1,5 +1,6 @@
 #pragma once
 // Private steps of SegmentationStereo (one function per paper step), shared by its .cpp files.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <opencv2/core.hpp>
@@ -51,6 +52,13 @@ struct CostModel
 		float s = 0;
 		for (int ch = 0; ch < 3; ++ch) s += std::abs(static_cast<float>(l[ch]) - (p[ch] + f * (static_cast<float>(q[ch]) - p[ch])));
 		return s < truncation ? s : truncation;
+	}
+	/** The initial-disparity term at a pixel with initial disparity d0 >= 0: initial_weight *
+	 * min(|d - d0|, initial_truncation_px), its cap where d is invalid (< 0 or > max_disparity). */
+	inline float initialTerm(float d, float d0) const
+	{
+		const bool valid = d >= 0.0f && d <= max_disparity;
+		return initial_weight * (valid ? std::min(std::abs(d - d0), initial_truncation_px) : initial_truncation_px);
 	}
 };
 

@@ -360,9 +360,7 @@ std::vector<double> segmentCosts(const SegmentTable& t, const std::vector<Candid
 				sum += cost.pixel(left.ptr<uint8_t>(r), right.ptr<uint8_t>(r), c, d);
 				if (!use_initial) continue;
 				const float d0 = initial.at<float>(r, c);
-				if (d0 < 0) continue;
-				const bool valid = d >= 0.0f && d <= cost.max_disparity;
-				sum += valid ? cost.initial_weight * std::min(std::abs(d - d0), cost.initial_truncation_px) : initial_max;
+				if (d0 >= 0) sum += cost.initialTerm(d, d0);
 			}
 			out = sum * scale;
 		}

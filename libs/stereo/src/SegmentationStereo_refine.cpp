@@ -17,12 +17,10 @@ constexpr int kMaxCandidates = 8;
 /** CostModel pixel cost plus the initial-disparity term of segmentCosts(). */
 inline float pixelCost(const CostModel& cost, const cv::Mat& left, const cv::Mat& right, const cv::Mat& initial, int r, int c, float d)
 {
-	float v = cost.pixel(left.ptr<uint8_t>(r), right.ptr<uint8_t>(r), c, d);
+	const float v = cost.pixel(left.ptr<uint8_t>(r), right.ptr<uint8_t>(r), c, d);
 	if (cost.initial_weight <= 0) return v;
 	const float d0 = initial.at<float>(r, c);
-	if (d0 < 0) return v;
-	const bool valid = d >= 0.0f && d <= cost.max_disparity;
-	return v + (valid ? cost.initial_weight * std::min(std::abs(d - d0), cost.initial_truncation_px) : cost.initial_weight * cost.initial_truncation_px);
+	return d0 < 0 ? v : v + cost.initialTerm(d, d0);
 }
 }  // namespace
 
