@@ -53,6 +53,43 @@ TEST_F(SafetyGridMapTest, UpdateCopiesLabelledCellsAndRecordsFrames)
 	EXPECT_EQ(m.lastFrame()[m.data().geom.linear(c->ix, c->iy)], 8);
 }
 
+TEST_F(SafetyGridMapTest, LabelVotesOutlastAFewContraryFrames)
+{
+	// Decay 0.9, by hand: five GROUND updates leave GROUND 1 + 0.9 + 0.81 + 0.729 + 0.6561 = 4.0951.
+	// After m BELOW_GROUND updates GROUND has 4.0951 * 0.9^m, BELOW_GROUND (1 - 0.9^m) / 0.1:
+	// m = 3: 2.985 against 2.710 (GROUND stays); m = 4: 2.687 against 3.439 (BELOW_GROUND).
+	CSafetyGridMap m(0.05, -1, 1, -1, 1);
+	m.setLabelVoteDecay(0.9);
+	lsm::SafetyMapData local;
+	local.geom = lsm::GridGeometry::covering(0.0, 0.0, 0.05, 0.05, 0.05);	 // one cell
+	local.height_m.assign(1, 0.0f);
+	local.slope_deg.assign(1, 0.0f);
+	local.labels = {1};
+	for (int f = 0; f < 5; ++f) m.update(local, f);
+	local.labels = {3};
+	for (int f = 5; f < 8; ++f)
+	{
+		m.update(local, f);
+		EXPECT_EQ(m.labelAt(0.025, 0.025), Label::Ground) << "frame " << f;
+	}
+	m.update(local, 8);
+	EXPECT_EQ(m.labelAt(0.025, 0.025), Label::BelowGround);
+	// votes survive the grid growing
+	m.setCell(9.0, 9.0, Label::AboveGround, 0.5f, 0.0f, 9);
+	local.labels = {1};
+	m.update(local, 10);  // GROUND 2.418 + 1 = 3.418 against BELOW 3.439 * 0.9 = 3.095
+	EXPECT_EQ(m.labelAt(0.025, 0.025), Label::Ground);
+	// decay 0: the latest label wins
+	CSafetyGridMap latest(0.05, -1, 1, -1, 1);
+	local.labels = {1};
+	for (int f = 0; f < 5; ++f) latest.update(local, f);
+	local.labels = {3};
+	latest.update(local, 5);
+	EXPECT_EQ(latest.labelAt(0.025, 0.025), Label::BelowGround);
+	EXPECT_THROW(latest.setLabelVoteDecay(1.0), std::invalid_argument);
+	EXPECT_THROW(latest.setLabelVoteDecay(-0.1), std::invalid_argument);
+}
+
 TEST_F(SafetyGridMapTest, WritesDesignFilesAndRosCostmap)
 {
 	CSafetyGridMap m(0.05, 0, 0.2, 0, 0.1);

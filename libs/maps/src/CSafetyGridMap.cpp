@@ -3,6 +3,7 @@
 #include <mrpt/config/CConfigFileBase.h>
 
 #include <cmath>
+#include <stdexcept>
 #include <limits>
 
 #include "MapWindows.h"
@@ -51,6 +52,14 @@ void CSafetyGridMap::internal_clear()
 	data_.slope_deg.assign(n, kNaN);
 	data_.first_frame.assign(n, -1);
 	last_frame_.assign(n, -1);
+	votes_.assign(vote_decay_ > 0 ? n : 0, std::array<float, 5>{});
+}
+
+void CSafetyGridMap::setLabelVoteDecay(double d)
+{
+	if (!(d >= 0.0 && d < 1.0)) throw std::invalid_argument("CSafetyGridMap::setLabelVoteDecay: the decay must be in [0, 1)");
+	vote_decay_ = d;
+	votes_.assign(d > 0 ? data_.geom.cellCount() : 0, std::array<float, 5>{});	// votes start afresh
 }
 
 void CSafetyGridMap::ensureCovers(double x0, double y0, double x1, double y1)
@@ -64,6 +73,7 @@ void CSafetyGridMap::ensureCovers(double x0, double y0, double x1, double y1)
 	data_.slope_deg = regridLayer(data_.slope_deg, g, n, ax, ay, kNaN);
 	data_.first_frame = regridLayer(data_.first_frame, g, n, ax, ay, int32_t{-1});
 	last_frame_ = regridLayer(last_frame_, g, n, ax, ay, int32_t{-1});
+	if (!votes_.empty()) votes_ = regridLayer(votes_, g, n, ax, ay, std::array<float, 5>{});
 	data_.geom = n;
 }
 
@@ -95,6 +105,17 @@ void CSafetyGridMap::update(const SafetyMapData& local, int frame)
 			if (!c) continue;
 			const size_t i = data_.geom.linear(c->ix, c->iy);
 			data_.labels[i] = local.labels[li];
+			if (!votes_.empty())
+			{
+				auto& v = votes_[i];
+				const float d = static_cast<float>(vote_decay_);
+				for (float& x : v) x *= d;
+				v[local.labels[li]] += 1.0f;
+				uint8_t best = local.labels[li];
+				for (uint8_t k = 1; k < 5; ++k)
+					if (v[k] > v[best]) best = k;
+				data_.labels[i] = best;
+			}
 			data_.height_m[i] = local.height_m.empty() ? kNaN : local.height_m[li];
 			data_.slope_deg[i] = local.slope_deg.empty() ? kNaN : local.slope_deg[li];
 			if (data_.first_frame[i] < 0) data_.first_frame[i] = frame;

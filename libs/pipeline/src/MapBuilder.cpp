@@ -36,7 +36,7 @@ std::optional<std::string> wrappedConfigError(const std::exception& e)
 
 void MapBuilder::Parameters::loadFromConfigFile(const mrpt::config::CConfigFileBase& cfg, const std::string& section)
 {
-	requireKnownKeys(cfg, section, {"method", "safety_rules", "stereo_label", "first_frame", "last_frame", "safety_every_n", "pose_wait_s", "window_ahead_m", "window_recentre_m", "lookahead_frames", "stereo_jobs"});
+	requireKnownKeys(cfg, section, {"method", "safety_rules", "stereo_label", "first_frame", "last_frame", "safety_every_n", "pose_wait_s", "window_ahead_m", "window_recentre_m", "label_vote_decay", "lookahead_frames", "stereo_jobs"});
 	LSM_LOAD_PARAM(method);
 	LSM_LOAD_PARAM(safety_rules);
 	LSM_LOAD_PARAM(stereo_label);
@@ -46,6 +46,7 @@ void MapBuilder::Parameters::loadFromConfigFile(const mrpt::config::CConfigFileB
 	LSM_LOAD_PARAM(pose_wait_s);
 	LSM_LOAD_PARAM(window_ahead_m);
 	LSM_LOAD_PARAM(window_recentre_m);
+	LSM_LOAD_PARAM(label_vote_decay);
 	LSM_LOAD_PARAM(lookahead_frames);
 	LSM_LOAD_PARAM(stereo_jobs);
 	if (method != "cs" && method != "ss" && method != "md" && method != "cs+md" && method != "ss+md")
@@ -60,6 +61,7 @@ void MapBuilder::Parameters::loadFromConfigFile(const mrpt::config::CConfigFileB
 	requireInRange(section, "window_ahead_m", window_ahead_m, -100.0, 100.0);
 	if (window_recentre_m != -1.0) requireInRange(section, "window_recentre_m", window_recentre_m, 0.0, 100.0);
 	requireInRange(section, "lookahead_frames", lookahead_frames, 0, 8);
+	if (!(label_vote_decay >= 0.0 && label_vote_decay < 1.0)) throwConfigError(section, "label_vote_decay", "must be in [0, 1)");
 	requireInRange(section, "stereo_jobs", stereo_jobs, 1, 4);
 }
 
@@ -75,6 +77,7 @@ void MapBuilder::Parameters::saveToConfigFile(mrpt::config::CConfigFileBase& c, 
 	MRPT_SAVE_CONFIG_VAR_COMMENT(lookahead_frames, "frames queued behind a frame before it is processed (overlap)");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(stereo_jobs, "stereo frames prepared at the same time, each with its own rectifier and matcher, [1, 4]");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(window_ahead_m, "local window centre ahead of the robot [m]");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(label_vote_decay, "0: a cell of the run's map takes the latest label; in (0, 1): decayed label votes");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(window_recentre_m, "the window moves once its centre is this far off that point [m]; -1 = a quarter window");
 }
 
@@ -161,6 +164,7 @@ MapBuilder::MapBuilder(const mrpt::config::CConfigFileBase& cfg) : impl_(std::ma
 	if (uses_ss_) voxels_.reset();	// not fed by ss: it would only be written out empty
 	if (!uses_ss_) evidence_.reset();
 	if (!safety_) throwConfigError("MetricMaps", "safetyGridMap_count", "the map block must hold one lsm::CSafetyGridMap");
+	safety_->setLabelVoteDecay(p_.label_vote_decay);
 }
 
 MapBuilder::~MapBuilder() = default;

@@ -11,6 +11,7 @@
  */
 #include <mrpt/maps/CMetricMap.h>
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -32,8 +33,15 @@ class CSafetyGridMap : public mrpt::maps::CMetricMap
 	/** Grows the grid (keeping contents, with a margin) so it covers [x0, x1] x [y0, y1]. */
 	void ensureCovers(double x0, double y0, double x1, double y1);
 	/** Copies every labelled (not UNKNOWN) cell of `local` into the map, at frame `frame`. The
-	 * local map must have the same resolution; cell centres are matched by position. */
+	 * local map must have the same resolution; cell centres are matched by position. With a vote
+	 * decay d > 0 (setLabelVoteDecay) a cell's label is not the latest but its vote: each update
+	 * multiplies the cell's five label votes by d and adds 1 to `local`'s label, and the cell takes
+	 * the label of most votes (a tie keeps `local`'s). Heights and slopes are the latest. */
 	void update(const SafetyMapData& local, int frame);
+	/** 0 (the default): the latest label wins; in (0, 1): label votes, see update(). Votes are not
+	 * serialized. Throws std::invalid_argument outside [0, 1). */
+	void setLabelVoteDecay(double d);
+	double labelVoteDecay() const { return vote_decay_; }
 	/** Sets one cell (grows the grid if needed). */
 	void setCell(double x, double y, Label l, float height_m, float slope_deg, int frame);
 	Label labelAt(double x, double y) const { return data_.labelAtPoint(x, y); }
@@ -62,6 +70,8 @@ class CSafetyGridMap : public mrpt::maps::CMetricMap
    private:
 	SafetyMapData data_;
 	std::vector<int32_t> last_frame_;
+	double vote_decay_ = 0.0;
+	std::vector<std::array<float, 5>> votes_;	//!< per cell and label code (with vote_decay_ > 0)
 };
 
 /** Writes the ROS map_server occupancy form: ground free (254), unknown 205, every hazard

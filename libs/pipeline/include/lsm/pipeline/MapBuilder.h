@@ -105,6 +105,7 @@ class MapBuilder
 		 * (frame k on job k % stereo_jobs); frames are still processed in order. [1, 4] */
 		int stereo_jobs = 1;
 		double window_ahead_m = 2.5;  //!< the local window's centre lies this far ahead of the robot [m]
+		double label_vote_decay = 0.0;	//!< 0: a cell of the run's map takes the latest label; in (0, 1): decayed label votes (CSafetyGridMap::setLabelVoteDecay)
 		double window_recentre_m = 0.5;	 //!< the window moves once its centre is this far off that point [m]; -1 = a quarter window
 
 		/** Whether stereo observations with this sensorLabel are used (stereo_label). */
