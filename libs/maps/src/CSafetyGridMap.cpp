@@ -55,6 +55,17 @@ void CSafetyGridMap::internal_clear()
 	votes_.assign(vote_decay_ > 0 ? n : 0, std::array<float, 5>{});
 }
 
+uint8_t CSafetyGridMap::vote(std::array<float, 5>& v, uint8_t label) const
+{
+	const float d = static_cast<float>(vote_decay_);
+	for (float& x : v) x *= d;
+	v[label] += 1.0f;
+	uint8_t best = label;  // a tie keeps the window's label
+	for (uint8_t k = 1; k < 5; ++k)
+		if (v[k] > v[best]) best = k;
+	return best;
+}
+
 void CSafetyGridMap::setLabelVoteDecay(double d)
 {
 	if (!(d >= 0.0 && d < 1.0)) throw std::invalid_argument("CSafetyGridMap::setLabelVoteDecay: the decay must be in [0, 1)");
@@ -104,18 +115,7 @@ void CSafetyGridMap::update(const SafetyMapData& local, int frame)
 			const auto c = data_.geom.cellOf(lg.centreX(ix), lg.centreY(iy));
 			if (!c) continue;
 			const size_t i = data_.geom.linear(c->ix, c->iy);
-			data_.labels[i] = local.labels[li];
-			if (!votes_.empty())
-			{
-				auto& v = votes_[i];
-				const float d = static_cast<float>(vote_decay_);
-				for (float& x : v) x *= d;
-				v[local.labels[li]] += 1.0f;
-				uint8_t best = local.labels[li];
-				for (uint8_t k = 1; k < 5; ++k)
-					if (v[k] > v[best]) best = k;
-				data_.labels[i] = best;
-			}
+			data_.labels[i] = votes_.empty() ? local.labels[li] : vote(votes_[i], local.labels[li]);
 			data_.height_m[i] = local.height_m.empty() ? kNaN : local.height_m[li];
 			data_.slope_deg[i] = local.slope_deg.empty() ? kNaN : local.slope_deg[li];
 			if (data_.first_frame[i] < 0) data_.first_frame[i] = frame;

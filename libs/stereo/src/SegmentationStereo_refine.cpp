@@ -27,8 +27,12 @@ inline float pixelCost(const CostModel& cost, const cv::Mat& left, const cv::Mat
 void refineBoundaries(const cv::Mat& labels, const std::vector<SegmentationStereo::SegmentPlane>& planes, const cv::Mat& left, const cv::Mat& right,
 					  const cv::Mat& initial, const CostModel& cost, int band, int radius, int step, double colour_sigma, cv::Mat& source)
 {
+	if (band <= 0)
+	{
+		source = labels;  // off: every pixel keeps its segment (shares the labels, no copy per frame)
+		return;
+	}
 	labels.copyTo(source);
-	if (band <= 0) return;
 	const int W = labels.cols, H = labels.rows;
 	const int side = 2 * radius + 1;
 	// weight of a colour difference (RGB summed, 0..765), tabulated

@@ -70,6 +70,8 @@ class CSafetyGridMap : public mrpt::maps::CMetricMap
    private:
 	SafetyMapData data_;
 	std::vector<int32_t> last_frame_;
+	/** Decays a cell's votes, adds one to `label`, returns the label of most votes. */
+	uint8_t vote(std::array<float, 5>& votes, uint8_t label) const;
 	double vote_decay_ = 0.0;
 	std::vector<std::array<float, 5>> votes_;	//!< per cell and label code (with vote_decay_ > 0)
 };
