@@ -19,7 +19,8 @@ SCENES=(ramp auditorium fence plants sidewalk stairs office)
 mkdir -p "$OUT/sim" "$OUT/eval"
 OUT="$(cd "$OUT" && pwd)"
 for s in "${SCENES[@]}"; do
-  if [ ! -d "$OUT/sim/$s/gt/disparity" ]; then
+  # (re)simulated when missing or older than the rig.txt files lsm-eval passes on to the method
+  if [ ! -f "$OUT/sim/$s/gt/disparity/STEREO_000000/rig.txt" ]; then
     echo "sim_disparity: simulating $s ($FRAMES frames, every $EVERY-th with its disparity)"
     "$BIN/lsm-sim" --scene "$ROOT/config/scenes/$s.yaml" --out "$OUT/sim/$s" --quiet --frames "$FRAMES" \
       --set "ground_truth/disparity_every_n=$EVERY" | tail -n 1
@@ -35,8 +36,10 @@ RUNS=(
   "sgbm 8-path|sgbm|config/build-cs.ini|--set sgbm_mode=hh"
   "sgbm hh4|sgbm|config/build-cs.ini|--set sgbm_mode=hh4"
   "sgbm 3way, mean with upside down|sgbm|config/build-cs.ini|--set updown_check=true --set updown_max_diff_px=16"
+  "sgbm 3way, ground_shift|sgbm|config/build-cs.ini|--set ground_shift=true"
 )
 if "$BIN/lsm-eval" disparity --list-methods | grep -qx ss; then
+  RUNS+=("ss (world planes, shipped)|ss|config/build-ss.ini|")
   RUNS+=("ss (disparity planes)|ss|config/build-ss.ini|--set plane_model=disparity")
 fi
 ARGS=()
@@ -84,7 +87,8 @@ p("scored by `lsm-eval disparity --middlebury <sim>/gt/disparity --config-ndisp`
 p("(f B / z of each pixel centre's hit, exact to 1/256 px). Bad pixels: |d_est - d_gt| > 1 px, a pixel without an")
 p("estimate counts as bad; nonocc: seen by both cameras; disc: within 2 px of a jump of more than 1 px (the lip of a")
 p("drop, an object's outline). Error and bias (mean of d_est - d_gt; negative = too far, so a floor too low) over the")
-p("nonocc pixels with an estimate. Pooled over all frames (counts summed).")
+p("nonocc pixels with an estimate. Pooled over all frames (counts summed). Each frame's `rig.txt` gives the method")
+p("the rig (`setRig()`, as lsm-build does), which SS's world planes and `ground_shift` need.")
 p()
 p("| method | config | nonocc bad % | disc bad % | all bad % | mean abs error [px] | bias [px] | coverage % | time [ms] |")
 p("|---|---|---|---|---|---|---|---|---|")

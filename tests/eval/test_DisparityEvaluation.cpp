@@ -4,6 +4,7 @@
 #include <mrpt/config/CConfigFileMemory.h>
 
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -14,6 +15,7 @@
 #include "lsm/eval/DisparityEvaluation.h"
 #include "lsm/eval/EvalApp.h"
 #include "lsm/stereo/DisparityAlgorithm.h"
+#include "lsm/stereo/StereoRig.h"
 
 namespace lsm::eval
 {
@@ -279,6 +281,46 @@ TEST_F(DisparityFiles, MatcherRunOnAFolderOfScenesUsesAnyRegisteredMethod)
 	EXPECT_NEAR(a["nonocc"]["bad_percent"].get<double>(), 100.0 * 2 / 7, 1e-9);
 	EXPECT_NEAR(j["mean"]["nonocc_bad_percent"].get<double>(), 100.0 * 2 / 7, 1e-9);
 	EXPECT_FLOAT_EQ(DisparityEvaluation::readDisparity(path("out/b.png")).at<float>(2, 2), 3.0f);
+}
+
+/** Returns, as its constant disparity, the rig's floor disparity scale fx * B / height (0 without rig). */
+class RigEcho : public stereo::DisparityAlgorithm
+{
+   public:
+	void compute(const cv::Mat& left, const cv::Mat&, cv::Mat& d) override { d = cv::Mat(left.size(), CV_32FC1, v_); }
+	std::string name() const override { return "test_rig_echo"; }
+	double maxDisparityPx() const override { return 64; }
+	void setRig(const stereo::StereoRig& rig) override { v_ = static_cast<float>(rig.fx * rig.baseline_m / rig.T_robot_cam.z()); }
+
+   private:
+	float v_ = 0;
+};
+
+TEST_F(DisparityFiles, ASceneRigFileReachesTheMethod)
+{
+	stereo::registerDisparityAlgorithm("test_rig_echo", [](const mrpt::config::CConfigFileBase&, const std::string&) { return std::make_unique<RigEcho>(); });
+	writeText("echo.ini", "[stereo_test_rig_echo]\n");
+	const std::string plain = writeScene("plain"), rigged = writeScene("rigged");
+	// fx 100 px, B 0.12 m, camera 1.2 m up (quaternion of no rotation): 100 * 0.12 / 1.2 = 10 px.
+	writeText("rigged/rig.txt", "# fx fy cx cy B / x y z qw qx qy qz\n100 100 1.5 1.5 0.12\n0.1 0 1.2 1 0 0 0\n");
+	const auto s = DisparityEvaluation::loadMiddleburyScene(rigged);
+	ASSERT_TRUE(s.has_rig);
+	EXPECT_DOUBLE_EQ(s.rig_intrinsics[0], 100.0);
+	EXPECT_DOUBLE_EQ(s.rig_intrinsics[4], 0.12);
+	EXPECT_DOUBLE_EQ(s.rig_pose[2], 1.2);
+	EXPECT_FALSE(DisparityEvaluation::loadMiddleburyScene(plain).has_rig);
+	auto estimateOf = [&](const std::string& dir) {
+		runEval({"--middlebury", dir, "--method", "test_rig_echo", "--config", path("echo.ini"), "--save-disparity", path("out")});
+		return DisparityEvaluation::readDisparity(path("out/" + std::filesystem::path(dir).filename().string() + ".png")).at<float>(0, 0);
+	};
+	EXPECT_NEAR(estimateOf(rigged), 10.0f, 1.0f / 256);
+	EXPECT_LT(estimateOf(plain), 0.01f);	 // no rig: setRig() never called, 0 px
+	// A malformed rig file is an error naming it.
+	for (const std::string bad : {"100 100 1.5 1.5\n0 0 1 1 0 0 0\n", "100 100 1.5 1.5 0.12\n0 0 1 one 0 0 0\n", "100 100 1.5 1.5 0\n0 0 1 1 0 0 0\n"})
+	{
+		writeText("rigged/rig.txt", bad);
+		EXPECT_NE(errorOf({"--middlebury", rigged, "--method", "test_rig_echo", "--config", path("echo.ini")}).find("rig.txt"), std::string::npos) << bad;
+	}
 }
 
 TEST_F(DisparityFiles, ListMethodsNamesTheRegisteredOnes)

@@ -2,6 +2,8 @@
 // (counted by hand), the Middlebury scene folder read back by lsm-eval's reader, and lsm-sim's
 // gt/disparity/ frames against the floor's analytic disparity.
 #include <gtest/gtest.h>
+#include <mrpt/poses/CPose3D.h>
+#include <mrpt/poses/CPose3DQuat.h>
 
 #include <cmath>
 #include <filesystem>
@@ -151,5 +153,17 @@ TEST_F(LsmSimDisparity, EveryNthFrameIsAMiddleburySceneWithTheFloorsAnalyticDisp
 	const auto s = eval::DisparityEvaluation::loadMiddleburyScene(out + "/gt/disparity/STEREO_000002");
 	EXPECT_GT(cv::countNonZero(s.nonocc), cv::countNonZero(s.all) / 2);
 	EXPECT_EQ(cv::countNonZero(s.nonocc & ~s.all), 0);
+	// Its rig.txt: the same rig, the left camera 1.2 m up with its optical axis 20 deg below the
+	// robot's x axis (the point 1 m along it: x + cos p, z - sin p).
+	ASSERT_TRUE(s.has_rig);
+	EXPECT_NEAR(s.rig_intrinsics[0], f, 1e-6);
+	EXPECT_NEAR(s.rig_intrinsics[3], cy, 1e-9);
+	EXPECT_NEAR(s.rig_intrinsics[4], 0.12, 1e-9);
+	const double* q = s.rig_pose;
+	const mrpt::poses::CPose3DQuat cam(q[0], q[1], q[2], mrpt::math::CQuaternionDouble(q[3], q[4], q[5], q[6]));
+	const auto axis = mrpt::poses::CPose3D(cam).composePoint(mrpt::math::TPoint3D(0, 0, 1));
+	EXPECT_NEAR(q[2], h, 1e-9);
+	EXPECT_NEAR(axis.x - q[0], std::cos(p), 1e-6);
+	EXPECT_NEAR(q[2] - axis.z, std::sin(p), 1e-6);
 }
 }  // namespace lsm::sim

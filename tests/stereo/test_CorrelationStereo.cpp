@@ -3,10 +3,14 @@
 // filter), low texture (multi-scale fill), bad input.
 #include <gtest/gtest.h>
 
+#include <iostream>
 #include <map>
 #include <stdexcept>
 
 #include "StereoTestData.h"
+#include <opencv2/imgproc.hpp>
+
+#include "lsm/core/Trajectory.h"
 #include "lsm/stereo/CorrelationStereo.h"
 #include "lsm/stereo/StereoRig.h"
 
@@ -244,6 +248,110 @@ TEST_P(CorrelationStereoTest, MinDepthWidensTheSearchForTheRig)
 	ms.setRig(narrow);
 	const auto small_pair = testdata::shiftedPair(testdata::randomTexture(200 + 20, 60, 1.0, 40.0, 5), 200, 20);
 	EXPECT_NO_THROW(ms.compute(testdata::bgr(small_pair.left), testdata::bgr(small_pair.right), d));
+}
+
+namespace
+{
+/** A camera 1.0 m above the robot's floor, pitched 30 deg down: every row of a 400 x 300 image
+ * (f = 300 px, B = 0.12 m) sees the floor, 2 to 33 px of disparity. */
+StereoRig floorRig()
+{
+	StereoRig rig;
+	rig.width = kW, rig.height = kH, rig.fx = rig.fy = 300, rig.cx = (kW - 1) / 2.0, rig.cy = (kH - 1) / 2.0, rig.baseline_m = 0.12;
+	rig.T_robot_cam = cameraPoseOnRobot(0.2, 0.0, 1.0, 0.0, 30.0 * M_PI / 180);
+	return rig;
+}
+
+/** Brute force: the disparity of the floor z = 0 at pixel (u, v), from two points of the pixel's
+ * ray mapped into the robot frame (no plane formula). */
+double floorDisparity(const StereoRig& rig, double u, double v)
+{
+	const auto o = rig.T_robot_cam.composePoint(mrpt::math::TPoint3D(0, 0, 0));
+	const auto p = rig.T_robot_cam.composePoint(mrpt::math::TPoint3D((u - rig.cx) / rig.fx, (v - rig.cy) / rig.fy, 1.0));
+	const double s = -o.z / (p.z - o.z);  // the ray's depth Z where it meets z = 0
+	return s > 0 ? rig.fx * rig.baseline_m / s : 0.0;
+}
+}  // namespace
+
+TEST(CorrelationStereoGroundShift, RowShiftsAreTheFloorsWholeDisparityLessTheMargin)
+{
+	const StereoRig rig = floorRig();
+	const auto shift = CorrelationStereo::groundRowShifts(rig, 6);
+	ASSERT_EQ(shift.size(), static_cast<size_t>(kH));
+	for (int v = 0; v < kH; ++v)
+	{
+		double d = 1e9;
+		for (int u = 0; u < kW; ++u) d = std::min(d, floorDisparity(rig, u, v));
+		EXPECT_NEAR(shift[v], std::max(0.0, d - 6), 1e-9) << "row " << v;
+	}
+	EXPECT_EQ(shift.front(), 0);   // 2 px of floor: within the margin
+	EXPECT_GE(shift.back(), 25);  // 33 px of floor
+	// A rig looking up (or without height above its floor) shifts nothing.
+	StereoRig up = rig;
+	up.T_robot_cam = cameraPoseOnRobot(0.2, 0.0, 1.0, 0.0, -50.0 * M_PI / 180);
+	for (double s : CorrelationStereo::groundRowShifts(up, 6)) ASSERT_EQ(s, 0);
+	StereoRig flat = rig;
+	flat.T_robot_cam = cameraPoseOnRobot(0.2, 0.0, 0.0, 0.0, 30.0 * M_PI / 180);
+	for (double s : CorrelationStereo::groundRowShifts(flat, 6)) ASSERT_EQ(s, 0);
+}
+
+TEST_P(CorrelationStereoTest, GroundShiftMatchesARenderedFloor)
+{
+	// The floor of floorRig() rendered: right(v, x) = left(v, x + d(v)), d(v) from floorDisparity.
+	const StereoRig rig = floorRig();
+	// Weak texture and sensor noise (as lsm-sim renders far asphalt): smoothness, not the data
+	// term, then decides, and SGBM's paths from above drag the slanted floor.
+	const cv::Mat scene = testdata::randomTexture(kW + 48, kH, 1.2, 6.0, 21);
+	cv::Mat mapx(kH, kW, CV_32FC1), mapy(kH, kW, CV_32FC1), truth(kH, kW, CV_32FC1);
+	for (int v = 0; v < kH; ++v)
+		for (int x = 0; x < kW; ++x)
+		{
+			const double d = floorDisparity(rig, x, v);
+			truth.at<float>(v, x) = static_cast<float>(d);
+			mapx.at<float>(v, x) = static_cast<float>(x + d), mapy.at<float>(v, x) = static_cast<float>(v);
+		}
+	cv::Mat left = scene.colRange(0, kW).clone(), right;
+	cv::remap(scene, right, mapx, mapy, cv::INTER_LINEAR, cv::BORDER_REFLECT);
+	cv::RNG rng(3);
+	for (cv::Mat* m : {&left, &right})
+	{
+		cv::Mat n(kH, kW, CV_16SC1), img;
+		rng.fill(n, cv::RNG::NORMAL, 0.0, 2.0);
+		m->convertTo(img, CV_16SC1);
+		cv::Mat(img + n).convertTo(*m, CV_8UC1);
+	}
+	auto p = baseParams();
+	p.num_disparities = 48;
+	const cv::Rect roi(60, 20, kW - 80, kH - 40);
+	auto bias = [&](bool shift, double& correct) {
+		p.ground_shift = shift;
+		CorrelationStereo cs(GetParam(), p);
+		EXPECT_TRUE(cs.rowShifts().empty());  // no rig yet
+		cs.setRig(rig);
+		EXPECT_EQ(cs.rowShifts().empty(), !shift);
+		cv::Mat d;
+		cs.compute(testdata::bgr(left), testdata::bgr(right), d);
+		double sum = 0;
+		int n = 0, good = 0, all = 0;
+		for (int v = roi.y; v < roi.y + roi.height; ++v)
+			for (int x = roi.x; x < roi.x + roi.width; ++x)
+			{
+				++all;
+				const float e = d.at<float>(v, x);
+				if (!(e >= 0)) continue;
+				const double err = e - truth.at<float>(v, x);
+				sum += err, ++n, good += std::abs(err) <= 0.5;
+			}
+		correct = static_cast<double>(good) / all;
+		return n ? sum / n : 1e9;
+	};
+	double c0 = 0, c1 = 0;
+	const double b0 = bias(false, c0), b1 = bias(true, c1);
+	std::cout << "[ floor ] " << (GetParam() == Matcher::BM ? "bm" : "sgbm") << ": bias " << b0 << " px, within 0.5 px " << c0 << "; ground_shift: bias " << b1
+			  << " px, within 0.5 px " << c1 << "\n";
+	EXPECT_LT(std::abs(b1), 0.1);
+	EXPECT_GT(c1, 0.85);
+	EXPECT_GE(c1, c0 - 0.02);  // never worse on the floor
 }
 
 INSTANTIATE_TEST_SUITE_P(Matchers, CorrelationStereoTest, ::testing::Values(Matcher::BM, Matcher::SGBM), matcherName);

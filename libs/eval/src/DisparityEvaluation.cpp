@@ -2,6 +2,7 @@
 #include "lsm/eval/DisparityEvaluation.h"
 
 #include <mrpt/config/CConfigFileMemory.h>
+#include <mrpt/poses/CPose3DQuat.h>
 
 #include <algorithm>
 #include <chrono>
@@ -9,6 +10,7 @@
 #include <stdexcept>
 
 #include "lsm/stereo/DisparityAlgorithm.h"
+#include "lsm/stereo/StereoRig.h"
 
 namespace lsm::eval
 {
@@ -97,6 +99,15 @@ MiddleburyRun DisparityEvaluation::runMiddlebury(stereo::DisparityAlgorithm& alg
 {
 	if (s.left.empty() || s.right.empty()) throw std::invalid_argument("scene '" + s.dir + "' was read without its images");
 	repeat = std::max(1, repeat);
+	if (s.has_rig)
+	{
+		stereo::StereoRig rig;
+		rig.width = s.left.cols, rig.height = s.left.rows;
+		rig.fx = s.rig_intrinsics[0], rig.fy = s.rig_intrinsics[1], rig.cx = s.rig_intrinsics[2], rig.cy = s.rig_intrinsics[3], rig.baseline_m = s.rig_intrinsics[4];
+		const double* q = s.rig_pose;
+		rig.T_robot_cam = mrpt::poses::CPose3D(mrpt::poses::CPose3DQuat(q[0], q[1], q[2], mrpt::math::CQuaternionDouble(q[3], q[4], q[5], q[6])));
+		alg.setRig(rig);
+	}
 	std::vector<double> times;
 	cv::Mat d;
 	for (int i = 0; i < repeat; ++i)

@@ -89,6 +89,37 @@ cv::Mat readPfm(const std::string& path)
 }
 }  // namespace
 
+namespace
+{
+/** rig.txt (MiddleburyScene::has_rig): two lines of 5 and 7 numbers; errors name the file. */
+void readRig(const std::string& path, MiddleburyScene& s)
+{
+	std::vector<std::vector<double>> rows;
+	std::istringstream is(readTextFile(path));
+	for (std::string l; std::getline(is, l);)
+	{
+		const auto first = l.find_first_not_of(" \t\r");
+		if (first == std::string::npos || l[first] == '#') continue;
+		std::istringstream ls(l);
+		std::vector<double> v;
+		for (std::string tok; ls >> tok;)
+		{
+			char* end = nullptr;
+			const double x = std::strtod(tok.c_str(), &end);
+			if (end == tok.c_str() || *end != '\0' || !std::isfinite(x)) throw std::runtime_error("'" + path + "': '" + tok + "' is not a number");
+			v.push_back(x);
+		}
+		rows.push_back(v);
+	}
+	if (rows.size() != 2 || rows[0].size() != 5 || rows[1].size() != 7)
+		throw std::runtime_error("'" + path + "' must have two lines: fx fy cx cy baseline_m, then x y z qw qx qy qz");
+	if (!(rows[0][0] > 0 && rows[0][1] > 0 && rows[0][4] > 0)) throw std::runtime_error("'" + path + "': fx, fy and baseline_m must be > 0");
+	std::copy(rows[0].begin(), rows[0].end(), s.rig_intrinsics);
+	std::copy(rows[1].begin(), rows[1].end(), s.rig_pose);
+	s.has_rig = true;
+}
+}  // namespace
+
 MiddleburyScene DisparityEvaluation::loadMiddleburyScene(const std::string& dir, bool with_images)
 {
 	if (!fs::is_directory(dir)) throw std::runtime_error("Middlebury scene folder '" + dir + "' does not exist");
@@ -113,6 +144,8 @@ MiddleburyScene DisparityEvaluation::loadMiddleburyScene(const std::string& dir,
 	s.nonocc = readMask(dir + "/nonocc.png", gt_raw.size());
 	s.all = readMask(dir + "/all.png", gt_raw.size());
 	s.disc = readMask(dir + "/disc.png", gt_raw.size());
+	const std::string rig = dir + "/rig.txt";
+	if (fs::exists(rig)) readRig(rig, s);
 	if (with_images)
 	{
 		s.left = readImage(dir + "/imL.png", cv::IMREAD_COLOR, "left image");

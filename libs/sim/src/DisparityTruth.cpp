@@ -1,6 +1,10 @@
 #include "lsm/sim/DisparityTruth.h"
 
+#include <mrpt/poses/CPose3DQuat.h>
+
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>  // IMWRITE_PNG_COMPRESSION
 #include <opencv2/imgproc.hpp>
@@ -77,5 +81,15 @@ void writeMiddleburyScene(const std::string& dir, const cv::Mat& left_bgr, const
 	writeImageAtomically(dir + "/nonocc.png", truth.nonocc & all, fast);
 	writeImageAtomically(dir + "/disc.png", truth.disc & all, fast);
 	writeTextFileAtomically(dir + "/info.txt", "256\n" + std::to_string(std::max(1, static_cast<int>(std::ceil(max_d)))) + "\n");
+}
+
+void writeRigFile(const std::string& path, double fx, double fy, double cx, double cy, double baseline_m, const mrpt::poses::CPose3D& T_robot_cam)
+{
+	const mrpt::poses::CPose3DQuat q(T_robot_cam);
+	std::ostringstream os;
+	os << std::setprecision(10) << "# lsm-sim: the rectified pair's rig; fx fy cx cy baseline_m, then the left camera on the robot: x y z qw qx qy qz\n"
+	   << fx << ' ' << fy << ' ' << cx << ' ' << cy << ' ' << baseline_m << '\n'
+	   << q.x() << ' ' << q.y() << ' ' << q.z() << ' ' << q.quat().r() << ' ' << q.quat().x() << ' ' << q.quat().y() << ' ' << q.quat().z() << '\n';
+	writeTextFileAtomically(path, os.str());
 }
 }  // namespace lsm::sim

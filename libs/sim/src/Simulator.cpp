@@ -177,6 +177,7 @@ SimResult Simulator::run(const std::string& out_dir, std::ostream* log)
 		{
 			writeMiddleburyScene((fs::path(res.gt_dir) / "disparity" / base).string(), imL, imR,
 								 disparityTruth(left.depth_z, right.depth_z, cam.fx(), sp.baseline_m));
+			writeRigFile((fs::path(res.gt_dir) / "disparity" / base / "rig.txt").string(), cam.fx(), cam.fy(), cam.cx(), cam.cy(), sp.baseline_m, T_robot_left);
 			++res.disparity_frames;
 		}
 		const std::string dir = res.images_dir;

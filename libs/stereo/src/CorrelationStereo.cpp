@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
@@ -108,9 +109,95 @@ int CorrelationStereo::numDisparitiesFor(const StereoRig& rig) const
 void CorrelationStereo::setRig(const StereoRig& rig)
 {
 	const int n = numDisparitiesFor(rig);
-	if (n == p_.num_disparities) return;
-	p_.num_disparities = n;
-	buildMatchers();
+	if (n != p_.num_disparities)
+	{
+		p_.num_disparities = n;
+		buildMatchers();
+	}
+	if (p_.ground_shift) setGroundShift(rig);
+}
+
+std::vector<double> CorrelationStereo::groundRowShifts(const StereoRig& rig, double margin_px)
+{
+	// A pixel's ray r = ((u - cx) / fx, (v - cy) / fy, 1) in the camera meets the robot's ground
+	// z = 0 at depth Z = -h / (R r)_z (R, h: rotation and height of T_robot_cam), where its
+	// disparity is fx B / Z = -fx B (R r)_z / h: a plane in (u, v). A row's shift is the smaller
+	// of its two end columns' floor disparities less the margin (0 where that is not positive).
+	std::vector<double> shift(std::max(0, rig.height), 0.0);
+	const double h = rig.T_robot_cam.z();
+	if (!(h > 0) || !(rig.fx > 0) || !(rig.fy > 0) || !(rig.baseline_m > 0) || rig.width <= 0) return shift;
+	const auto R = rig.T_robot_cam.getRotationMatrix();
+	const double k = rig.fx * rig.baseline_m / h;
+	for (int v = 0; v < rig.height; ++v)
+	{
+		const double base = R(2, 1) * (v - rig.cy) / rig.fy + R(2, 2);
+		const double d0 = -k * (R(2, 0) * (0 - rig.cx) / rig.fx + base), d1 = -k * (R(2, 0) * (rig.width - 1 - rig.cx) / rig.fx + base);
+		const double d = std::min(d0, d1) - margin_px;
+		if (d > 0) shift[v] = std::min(d, rig.width - 2.0);
+	}
+	return shift;
+}
+
+void CorrelationStereo::setGroundShift(const StereoRig& rig)
+{
+	row_shift_ = groundRowShifts(rig, p_.ground_shift_margin_px);
+	if (std::all_of(row_shift_.begin(), row_shift_.end(), [](double s) { return s == 0; })) row_shift_.clear();
+	if (!coarse_) return;
+	StereoRig half = rig;
+	half.width = (rig.width + 1) / 2, half.height = (rig.height + 1) / 2;
+	half.fx = rig.fx / 2, half.fy = rig.fy / 2, half.cx = (rig.cx - 0.5) / 2, half.cy = (rig.cy - 0.5) / 2;
+	coarse_->setGroundShift(half);
+}
+
+void CorrelationStereo::shiftRightRows()
+{
+	// Right row v moves right by s (linear interpolation between the two nearest columns): the
+	// matcher's column x - d' of it is column x - d' - s of the original, so its match d' is d - s.
+	// Columns left of s repeat the first one (no data there).
+	// in_right_ may still share the buffer of the last frame's shifted image (cvtColor wrote
+	// into it): the shifted image needs a buffer of its own.
+	if (shifted_right_.u == in_right_.u) shifted_right_.release();
+	shifted_right_.create(in_right_.size(), in_right_.type());
+	const int cn = in_right_.channels(), W = in_right_.cols;
+	for (int v = 0; v < in_right_.rows; ++v)
+	{
+		const double s = row_shift_[v];
+		const uchar* src = in_right_.ptr<uchar>(v);
+		uchar* dst = shifted_right_.ptr<uchar>(v);
+		if (s <= 0)
+		{
+			std::memcpy(dst, src, static_cast<size_t>(W) * cn);
+			continue;
+		}
+		const int i = static_cast<int>(std::floor(s));
+		const float f = static_cast<float>(s - i);
+		for (int x = 0; x < W; ++x)
+		{
+			const int a = std::max(0, x - i), b = std::max(0, x - i - 1);	// dst(x) = src(x - s)
+			for (int ch = 0; ch < cn; ++ch) dst[x * cn + ch] = cv::saturate_cast<uchar>((1.f - f) * src[a * cn + ch] + f * src[b * cn + ch]);
+		}
+	}
+	in_right_ = shifted_right_;
+}
+
+void CorrelationStereo::unshiftDisparity(cv::Mat& disparity16) const
+{
+	const int16_t min16 = static_cast<int16_t>(p_.min_disparity * 16), invalid = invalidFixedPoint();
+	const int halfBlock = p_.blockSize(matcher_) / 2;
+	for (int v = 0; v < disparity16.rows; ++v)
+	{
+		const double s = row_shift_[v];
+		if (s <= 0) continue;
+		const int s16 = static_cast<int>(std::lround(16 * s));
+		int16_t* d = disparity16.ptr<int16_t>(v);
+		for (int c = 0; c < disparity16.cols; ++c)
+		{
+			if (d[c] < min16) continue;
+			const int full = d[c] + s16;
+			// the match's window must lie in the original right image (not in the repeated column)
+			d[c] = c - ((full + 8) >> 4) < halfBlock ? invalid : static_cast<int16_t>(full);
+		}
+	}
 }
 
 CorrelationStereo::~CorrelationStereo() = default;
@@ -126,13 +213,16 @@ void CorrelationStereo::computeFixedPoint(const cv::Mat& left, const cv::Mat& ri
 {
 	checkInputs(left, right, p_.min_disparity + p_.num_disparities + p_.blockSize(matcher_));
 	makeMatcherInputs(left, right);
+	const bool shift = shifting(left.rows);
+	if (shift) shiftRightRows();
 	match(in_left_, in_right_, p_.pad_left_border, disparity16);
 	if (p_.updown_check) applyUpDownCheck(disparity16);
 	if (p_.lr_check == "full") applyLeftRightCheck(disparity16);
+	if (shift) unshiftDisparity(disparity16);
 	if (p_.min_texture > 0) detail::textureFilter(grey_left_, p_.blockSize(matcher_), p_.min_texture, disparity16, invalidFixedPoint());
 	if (p_.min_correlation != 0)
 	{
-		if (in_right_.type() == CV_8UC1) grey_right_ = in_right_;
+		if (in_right_.type() == CV_8UC1 && !shift) grey_right_ = in_right_;
 		else toGrey(right, grey_right_);
 		const int n = p_.correlation_window;
 		detail::correlationFilter(grey_left_, grey_right_, n, p_.min_correlation, n * n / 4, disparity16, static_cast<int16_t>(p_.min_disparity * 16),

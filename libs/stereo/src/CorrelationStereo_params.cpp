@@ -23,7 +23,7 @@ void CorrelationStereo::Parameters::loadFromConfigFile(const mrpt::config::CConf
 {
 	requireKnownKeys(cfg, section,
 					 {"method", "num_disparities", "min_depth_m", "min_disparity", "uniqueness_ratio", "lr_check", "lr_max_diff_px", "min_texture", "min_correlation", "correlation_window",
-					  "speckle_window_size", "speckle_range_px", "multiscale", "pad_left_border", "updown_check", "updown_max_diff_px", "updown_keep", "bm_block_size", "bm_pre_filter_cap", "bm_texture_threshold",
+					  "speckle_window_size", "speckle_range_px", "multiscale", "pad_left_border", "updown_check", "updown_max_diff_px", "updown_keep", "ground_shift", "ground_shift_margin_px", "bm_block_size", "bm_pre_filter_cap", "bm_texture_threshold",
 					  "sgbm_block_size", "sgbm_mode", "sgbm_p1", "sgbm_p2", "sgbm_pre_filter_cap", "sgbm_use_color"});
 	LSM_LOAD_PARAM(num_disparities);
 	LSM_LOAD_PARAM(min_depth_m);
@@ -41,6 +41,8 @@ void CorrelationStereo::Parameters::loadFromConfigFile(const mrpt::config::CConf
 	LSM_LOAD_PARAM(updown_check);
 	LSM_LOAD_PARAM(updown_max_diff_px);
 	LSM_LOAD_PARAM(updown_keep);
+	LSM_LOAD_PARAM(ground_shift);
+	LSM_LOAD_PARAM(ground_shift_margin_px);
 	LSM_LOAD_PARAM(bm_block_size);
 	LSM_LOAD_PARAM(bm_pre_filter_cap);
 	LSM_LOAD_PARAM(bm_texture_threshold);
@@ -63,6 +65,7 @@ void CorrelationStereo::Parameters::validate(const std::string& section) const
 	requireOneOf(section, "lr_check", lr_check, {"none", "fast", "full"});
 	requireInRange(section, "lr_max_diff_px", lr_max_diff_px, 0, 16);
 	requireInRange(section, "updown_max_diff_px", updown_max_diff_px, 0, 16);
+	requireInRange(section, "ground_shift_margin_px", ground_shift_margin_px, 0, 64);
 	requireInRange(section, "min_texture", min_texture, 0, 255);
 	requireInRange(section, "min_correlation", min_correlation, -1, 1);
 	requireInRange(section, "correlation_window", correlation_window, 3, 51);
@@ -102,6 +105,8 @@ void CorrelationStereo::Parameters::saveToConfigFile(mrpt::config::CConfigFileBa
 	MRPT_SAVE_CONFIG_VAR_COMMENT(updown_check, "also match the upside-down pair, keep the mean where both agree");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(updown_max_diff_px, "largest difference of the two kept [px]");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(updown_keep, "where they disagree: keep the upright match (true) or invalidate");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(ground_shift, "shift each right-image row by the floor's disparity (from the rig) before matching");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(ground_shift_margin_px, "ground_shift: disparity kept in the search beyond the floor [px], [0, 64]");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(bm_block_size, "StereoBM window [px], odd, [5, 51]");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(bm_pre_filter_cap, "StereoBM prefilter clip, [1, 63]");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(bm_texture_threshold, "StereoBM texture threshold (window sum)");

@@ -5,7 +5,8 @@
  * - Middlebury v2 (one folder per scene): `groundtruth.png` (8-bit, disparity_px = value / scale,
  *   0 = unknown), the masks `nonocc.png`, `all.png`, `disc.png` (only white = 255 is evaluated; disc
  *   has grey 128 elsewhere), `info.txt` (line 1 scale, line 2 ndisp), `imL.png`, `imR.png`.
- *   Metric: bad-pixel rate, |d_est - d_gt| > threshold (1 px), per mask.
+ *   Metric: bad-pixel rate, |d_est - d_gt| > threshold (1 px), per mask. An optional `rig.txt`
+ *   (MiddleburyScene::has_rig) gives the method the pair's rig.
  * - KITTI: 16-bit PNG ground truth, disparity_px = value / 256, 0 = invalid; `disp_occ` (all
  *   pixels) and optionally `disp_noc` (non-occluded). Metric: D1, |err| > 3 px and > 5 % of d_gt.
  *
@@ -70,6 +71,13 @@ struct MiddleburyScene
 	cv::Mat gt_px;	//!< CV_32FC1 disparity [px], 0 = unknown
 	cv::Mat nonocc, all, disc;	//!< CV_8UC1, 255 = evaluated
 	cv::Mat left, right;  //!< 8-bit BGR (empty unless read with images)
+	/** The pair's rig, from the scene's optional `rig.txt` (lsm-sim writes one; Middlebury has
+	 * none): line 1 fx fy cx cy baseline_m, line 2 the left camera on the robot, x y z qw qx qy qz
+	 * (lines starting with # are comments). With it the method gets setRig() before compute(), as
+	 * in lsm-build (the floor's disparity for ground_shift, world planes for SS). */
+	bool has_rig = false;
+	double rig_intrinsics[5] = {0, 0, 0, 0, 0};	 //!< fx fy cx cy baseline_m
+	double rig_pose[7] = {0, 0, 0, 1, 0, 0, 0};	 //!< x y z qw qx qy qz
 };
 
 struct MiddleburyScores

@@ -8,6 +8,11 @@
 #include <opencv2/core.hpp>
 #include <string>
 
+namespace mrpt::poses
+{
+class CPose3D;
+}
+
 namespace lsm::sim
 {
 struct DisparityTruth
@@ -28,4 +33,7 @@ DisparityTruth disparityTruth(const cv::Mat& depth_left, const cv::Mat& depth_ri
 /** Writes the Middlebury v2 scene folder `dir` (created; each file written to a temporary name,
  * then renamed). left_bgr / right_bgr: the developed 8-bit images. */
 void writeMiddleburyScene(const std::string& dir, const cv::Mat& left_bgr, const cv::Mat& right_bgr, const DisparityTruth& truth);
+/** The scene's rig.txt (lsm::eval::MiddleburyScene::has_rig): fx fy cx cy baseline_m, then the left
+ * camera on the robot as x y z qw qx qy qz. */
+void writeRigFile(const std::string& path, double fx, double fy, double cx, double cy, double baseline_m, const mrpt::poses::CPose3D& T_robot_cam);
 }  // namespace lsm::sim

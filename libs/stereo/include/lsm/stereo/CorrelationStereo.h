@@ -43,10 +43,13 @@
  */
 #include <mrpt/config/CLoadableOptions.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <opencv2/core.hpp>
 #include <string>
+#include <vector>
 
 #include "lsm/stereo/DisparityAlgorithm.h"
 
@@ -101,6 +104,20 @@ class CorrelationStereo : public DisparityAlgorithm
 		bool updown_check = false;
 		double updown_max_diff_px = 1.0;  //!< [0, 16]
 		bool updown_keep = false;  //!< where the two disagree: keep the upright match (true) or invalidate (false)
+		/** Step 0b, floor alignment (not in OpenCV): each row of the right image is shifted left by
+		 * the whole pixels of the floor's disparity in that row (the robot's ground plane z = 0 seen
+		 * through the rig's T_robot_cam, setRig()) less ground_shift_margin_px, and the shift is
+		 * added back to the match. The floor then has nearly the same disparity in every row, so a
+		 * matcher whose smoothness runs along columns (SGBM) no longer drags the strongly slanted
+		 * floor towards the disparity of the rows above it (the tilt updown_check measures) and a
+		 * near obstacle in the lower rows is still within the search. Rows above the horizon are
+		 * not shifted; without a rig (setRig() not called), nothing is. The shift is sub-pixel
+		 * (linear interpolation; whole pixels would leave a 1 px sawtooth every few rows); about
+		 * 1 ms per 640 x 480 frame, no extra matching. */
+		bool ground_shift = false;
+		/** Points this far beyond the floor (in disparity) stay within the search: a drop's lower
+		 * side [px], [0, 64] */
+		int ground_shift_margin_px = 12;
 		/** @} */
 		/** @name StereoBM only @{ */
 		int bm_block_size = 11;	 //!< matching window [px], odd, [5, 51]
@@ -132,8 +149,9 @@ class CorrelationStereo : public DisparityAlgorithm
 
 	void compute(const cv::Mat& left_bgr, const cv::Mat& right_bgr, cv::Mat& disparity_px) override;
 	std::string name() const override { return matcher_ == Matcher::BM ? "bm" : "sgbm"; }
-	double maxDisparityPx() const override { return p_.min_disparity + p_.num_disparities - 1; }
-	/** Widens the search for `rig` as min_depth_m asks (rebuilding the matcher when it changes). */
+	double maxDisparityPx() const override { return p_.min_disparity + p_.num_disparities - 1 + maxRowShift(); }
+	/** Widens the search for `rig` as min_depth_m asks (rebuilding the matcher when it changes);
+	 * with ground_shift, sets the per-row shifts for the rig's image size. */
 	void setRig(const StereoRig& rig) override;
 	/** Disparities the search needs to reach min_depth_m with `rig`: at least the configured
 	 * num_disparities, rounded up to 16, at most 256 (= the configured count when min_depth_m = 0). */
@@ -141,6 +159,11 @@ class CorrelationStereo : public DisparityAlgorithm
 
 	const Parameters& parameters() const { return p_; }
 	Matcher matcher() const { return matcher_; }
+	/** The ground_shift shift of each image row [px] (empty: no shift). */
+	const std::vector<double>& rowShifts() const { return row_shift_; }
+	/** Shift of each row for `rig` (ground_shift's rule; all 0 above the horizon or for a rig
+	 * without height above its ground). Exposed for tests. */
+	static std::vector<double> groundRowShifts(const StereoRig& rig, double margin_px);
 
    private:
 	/** Steps 1-5 in OpenCV's fixed point: CV_16SC1, disparity x16, invalid = invalidFixedPoint(). */
@@ -154,6 +177,14 @@ class CorrelationStereo : public DisparityAlgorithm
 	void applyMultiscaleFill(const cv::Mat& left, const cv::Mat& right, cv::Mat& disparity16);
 
 	void buildMatchers();
+	int maxRowShift() const { return row_shift_.empty() ? 0 : static_cast<int>(std::ceil(*std::max_element(row_shift_.begin(), row_shift_.end()))); }
+	/** Sets row_shift_ for `rig` (this level and the multiscale level's, at half size). */
+	void setGroundShift(const StereoRig& rig);
+	/** True when row_shift_ applies to images of `rows` rows. */
+	bool shifting(int rows) const { return !row_shift_.empty() && static_cast<int>(row_shift_.size()) == rows; }
+	/** Step 0b on in_right_; then, after matching, back on the match. */
+	void shiftRightRows();
+	void unshiftDisparity(cv::Mat& disparity16) const;
 
 	Matcher matcher_;
 	Parameters p_;
@@ -162,7 +193,8 @@ class CorrelationStereo : public DisparityAlgorithm
 	std::unique_ptr<CorrelationStereo> coarse_;	 //!< half-resolution level (multiscale)
 	cv::Mat grey_left_, grey_right_, in_left_, in_right_, flip_left_, flip_right_, disp_right_, speckle_buf_, disp_updown_;
 	void applyUpDownCheck(cv::Mat& disparity16);
-	cv::Mat pad_left_, pad_right_, pad_disp_;
+	cv::Mat pad_left_, pad_right_, pad_disp_, shifted_right_;
+	std::vector<double> row_shift_;	//!< ground_shift: shift of each row [px]
 };
 
 }  // namespace lsm::stereo
