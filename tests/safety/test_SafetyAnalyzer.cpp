@@ -500,6 +500,33 @@ TEST(SafetyAnalyzer, DropOffEdgeIsFoundAcrossTheLipsDescendingBlur)
 	EXPECT_EQ(gutter.at(3.5, 0.0), Label::Ground);
 }
 
+TEST(SafetyAnalyzer, SteepStripThatOnlyFallsIsTheDropsEdgeNotAnObstacle)
+{
+	// Floor at 0 up to x = 3; then a strip 0.4 m wide that starts 4.5 cm down and falls 3 cm per
+	// 5 cm cell (31 deg: too steep, one region), and a floor beyond 0.1 m below the strip's foot.
+	// (A drop's lip as stereo blurs it at range.) `sign` = -1: the strip falls to a lower floor;
+	// +1: it rises to a platform, a steep obstacle.
+	auto scene = [](double sign) {
+		return Scene([sign](double x, double) {
+			if (x <= 3.0) return floorAt(0.0);
+			if (x <= 3.4) return floorAt(sign * (0.045 + 0.03 * std::floor((x - 3.0) / 0.05)));
+			return floorAt(sign * 0.355);
+		});
+	};
+	const auto fall = analyze(scene(-1));
+	EXPECT_EQ(fall.at(3.025, 0.0), Label::DropOffEdge);  // 4.5 cm down
+	EXPECT_EQ(fall.at(3.075, 0.0), Label::DropOffEdge);  // 7.5 cm down: still above drop_min_m
+	EXPECT_EQ(fall.at(3.175, 0.0), Label::BelowGround);	 // 13.5 cm down
+	EXPECT_EQ(fall.at(3.7, 0.0), Label::BelowGround);
+	EXPECT_EQ(fall.at(2.0, 0.0), Label::Ground);
+	for (double x : {3.025, 3.075, 3.175, 3.375}) EXPECT_NE(fall.at(x, 1.0), Label::AboveGround) << x;
+	const auto rise = analyze(scene(+1));
+	EXPECT_EQ(rise.at(3.025, 0.0), Label::AboveGround);	 // 4.5 cm up, on a steep rise
+	EXPECT_EQ(rise.at(3.175, 0.0), Label::AboveGround);
+	EXPECT_EQ(rise.at(3.7, 0.0), Label::AboveGround);
+	EXPECT_EQ(rise.at(2.0, 0.0), Label::Ground);
+}
+
 TEST(SafetyAnalyzer, GroundSpeckOverALowerLandingTakesTheHazardAroundIt)
 {
 	// Floor at 0 up to x = 3, a landing 1 m down beyond; over the landing a stray surface at floor

@@ -208,6 +208,18 @@ void Analysis::label()
 	m.slope_deg.assign(g_.cellCount(), kNaN);
 	const double clearance = p_.robot_height_m + p_.clearance_margin_m;
 	const double level_tol = std::max(p_.max_step_m, 0.5 * p_.obstacle_min_height_m);
+	// A too-steep region that only falls away from the ground (no cell more than level_tol above
+	// its reference, some more than drop_min_m below it) is a drop's lip that stereo blurred into a
+	// steep strip, not an obstacle: its cells down to drop_min_m are the drop's edge, the rest
+	// lower ground. Other too-steep regions are obstacles where they are not below the ground.
+	std::vector<char> rises(regions_.size(), 0), falls(regions_.size(), 0);
+	for (size_t c = 0; c < g_.cellCount(); ++c)
+	{
+		const int r = region_[c];
+		if (r < 0 || cols_.columns[c].empty()) continue;
+		if (h_[c] - ref_[c] > level_tol) rises[r] = 1;
+		if (h_[c] - ref_[c] < -p_.drop_min_m) falls[r] = 1;
+	}
 	for (size_t c = 0; c < g_.cellCount(); ++c)
 	{
 		const auto& col = cols_.columns[c];
@@ -233,9 +245,14 @@ void Analysis::label()
 		{
 			const double dh = top->z_top - ref;
 			const bool steep = r >= 0 && !regions_[r].traversable && !regions_[r].blurred_step;
+			const bool lip = steep && falls[r] && !rises[r];
 			// Raised beyond the level tolerance: ABOVE; lower than drop_min (the 2008 ground band):
-			// BELOW; in between: level ground cut off from the robot (or stereo noise at range).
-			l = dh > level_tol || (steep && dh >= -level_tol) ? Label::AboveGround : dh < -p_.drop_min_m ? Label::BelowGround : Label::Ground;
+			// BELOW; in between: level ground cut off from the robot (or stereo noise at range),
+			// or on a blurred lip the drop's edge.
+			l = dh > level_tol || (steep && !lip && dh >= -level_tol) ? Label::AboveGround
+				: dh < -p_.drop_min_m								 ? Label::BelowGround
+				: lip												 ? Label::DropOffEdge
+																	 : Label::Ground;
 		}
 		m.labels[c] = code(l);
 		if (top) m.height_m[c] = top->z_top;
