@@ -131,6 +131,15 @@ print("""## Reading the numbers (CS, December 2026)
   BELOW_GROUND cell is near (the lower side seen only far away). Since the local window reaches
   10 m ahead (below) more of the far foyer is seen at all; unknown before, it counted as marked
   unsafe, and part of it now reads as floor: auditorium's FN 19.1 -> 23.7 %, the average 8.9 -> 9.5.
+  Since the end of December 22, SGBM's P1 is 150 instead of OpenCV's 200 (a lower P1 lets the
+  floor's slant in disparity and a lip's jump through; `[stereo_cs] sgbm_p1`), the run's map takes
+  decayed label votes (`[build] label_vote_decay = 0.8`: a cell's label no longer flips with the
+  last window) and a too-steep region that only falls away from the ground is a drop's blurred lip
+  (DROP_OFF_EDGE, then BELOW_GROUND), no longer an obstacle: FN 9.5 -> 7.8 % (auditorium 23.7 ->
+  14.4), RC 90.5 -> 92.2, pooled FN 5.7, for TN 68.2 -> 67.8, PR unchanged at 51.6. Alone, P1 150
+  gave 67.6 / 7.9 / 51.3 (TN / FN / PR), the votes 68.8 / 9.5 / 52.0, the lip rule 68.1 / 9.4 /
+  51.6; the truth's DROP_OFF_EDGE cells that the map labels DROP_OFF_EDGE went from 0 to 96 % on
+  stairs and 0 to 40 % on ramp (ABOVE_GROUND before).
 - **Drop-offs**: every one of at least 0.10 m has BELOW_GROUND or DROP_OFF_EDGE cells within
   0.15 m of its lip, ramp's 0.77 m drop (at the landing's far end, 7 m beyond the route's end,
   behind the railing; 4 of 4 lip points, first at 9.6 m) and plants' lateral 0.15 m drop (4 of 68
@@ -139,14 +148,16 @@ print("""## Reading the numbers (CS, December 2026)
   when it came into the window: the 0.77 m drop was never in it while seen. Centred 5 m ahead and
   moved every 0.5 m (`[build] window_ahead_m`, `window_recentre_m`), it reaches 10 m, the truth's
   visibility range: latency of the drop-offs (cs) ramp 12 / -, auditorium 4 / 135, fence 55,
-  stairs 77 frames -> 12 / 17, 4 / 62, 9, 3; median latency of unsafe cells ramp 57 -> 14,
+  stairs 77 frames -> 12 / 17, 4 / 62, 9, 3 (and with P1 150, above, 16 / 18, 3 / 14, 14, 5;
+  sidewalk 28 / 37 -> 2 / 35); median latency of unsafe cells ramp 57 -> 14,
   auditorium 69 -> 13, fence 64 -> 27 frames. The points seen 8-10 m away carry that gain and also
   the regression: limiting them to 8 m keeps the latency as before (stairs 65, fence 56 frames).
   Sidewalk's curb cut is the price: its lower half now joins the street (241 of its 600 cells
   BELOW_GROUND, 586 GROUND before), and the median slope error of the cut's GROUND cells, half of
-  them now flat, went from 0.4 to 4.4 deg; the ramp scene's stays at 0.3. Along plants' drop the
+  them now flat, went from 0.4 to 4.4 deg; with P1 150 (above) it is 1.1 deg, the ramp scene's
+  0.4. Along plants' drop the
   map has a strip of GROUND and then of ABOVE_GROUND (the blurred riser) on the lower side before
-  the BELOW_GROUND cells, so it is marked late (138 frames, 4.5 m away); cs+md marks more of it
+  the BELOW_GROUND cells, so it is marked late (133 frames, 4.5 m away); cs+md marks more of it
   (the motion cue). Drop-off edges are also found across a lip's descending blur since December 21
   (README, lsm-build): more lip points with an unsafe cell within 0.15 m (stairs 4 -> 10 of 10,
   sidewalk's second drop 1 -> 10 of 32), the cell metrics unchanged to 0.1.
@@ -172,11 +183,16 @@ print("""## Reading the numbers (CS, December 2026)
   The map's own matcher (3way) tilts the floor by up to 1.9 deg (it aggregates from above only);
   matched upside down too (`[stereo_cs] updown_check`) it does not, but the analysis' thresholds
   were set on the tilted floor (FN 11.4 -> 13.8 %, measured before `lower_blur_m`), so that stays off.
+  `[stereo_cs] ground_shift` (December 22) shifts each right-image row by the floor's disparity
+  before matching, so SGBM follows the floor: on the renderer's disparity 3way's bias goes from
+  -0.45 to -0.10 px and its bad pixels from 51.5 to 41.9 % (docs/DISPARITY_SIM.md), at no cost in
+  time; but it pulls a drop's lower side up with the floor (plants' FN 5.3 -> 20.8 %, average TN /
+  FN 68.2 / 9.5 -> 71.6 / 13.9), so it is off too.
 - **Ramps** are GROUND with the right slope since the column heights come from the densest
   range-weighted points (ramp 0.3 deg, sidewalk's curb cut 0.4 deg off; the top voxel's mean gave
   5 cm terraces, 7 deg off, and the ramp and its landing ABOVE_GROUND). The same change blurs a
   drop's lip outwards by a cell or two, which costs auditorium's 12-13 cm drops recall (70 -> 63 %).
-- **Latency** (median frames from first sight to the first correct unsafe label) is 3-14 frames on
+- **Latency** (median frames from first sight to the first correct unsafe label) is 4-14 frames on
   five scenes and 27 / 42 on fence / plants, whose hazards are first seen far away and, in plants'
   case, sideways (40-70 frames on four scenes before the window change above).
 - **SS+MD** (segmentation stereo, evidence grids, §VI rules, motion cue fused): the plane-based
@@ -217,8 +233,9 @@ print("""## Reading the numbers (CS, December 2026)
   default strategy). After the voxel insertion gathered each step's points per voxel (BM_Insert
   18.5-20 -> 14.4 ms, December 21) CS's median frame went from 17.3-21.3 to 20.4-25.0 frames/s
   on the seven scenes in one results run and 18.9-23.9 in the next (same code, the shared host
-  busier); this table's run (December 22) gives 21.2-25.7: the 20 frames/s target is met with a
-  small margin, and the rate varies by about 1.5-3 frames/s between runs with the host's load.
+  busier); this table's run (December 22, later) gives 19.0-24.8 (auditorium's 19.0 the one under
+  20; 18.9-25.7 in the day's earlier runs): the 20 frames/s target is met on six scenes of seven
+  here, and the rate varies by about 1.5-3 frames/s between runs with the host's load.
   SS went from 15.0-16.2 to 19.0-20.8 frames/s in the same step, mostly because lsm-build now keeps
   freed large blocks instead of unmapping them (`lsm::retainFreedMemory`; on ramp, the same binary
   with and without it: 15.4-16.7 -> 19.5-19.7 frames/s, `ss_segmentation` 80-83 -> 42 ms);
