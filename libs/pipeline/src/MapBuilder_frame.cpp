@@ -137,7 +137,7 @@ void MapBuilder::recordSsTimes(const Prepared& prep)
 	timer_.add("ss_clustering_support", t.clustering_support_ms);
 	timer_.add("ss_cost", t.cost_ms);
 	timer_.add("ss_graph_cut", t.graph_cut_ms);
-	timer_.add("ss_refine", t.refine_ms);	 // step 7 (a copy of the labels when [stereo_ss] refine_band_px = 0)
+	timer_.add("ss_refine", t.refine_ms);	 // step 7 (about 0 with [stereo_ss] refine_band_px = 0: the labels pass through)
 	timer_.add("ss_output", t.output_ms);
 }
 

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "DisparityFilters.h"
+#include "lsm/stereo/PlaneModels.h"
 #include "lsm/stereo/StereoRig.h"
 
 namespace lsm::stereo
@@ -119,21 +120,19 @@ void CorrelationStereo::setRig(const StereoRig& rig)
 
 std::vector<double> CorrelationStereo::groundRowShifts(const StereoRig& rig, double margin_px)
 {
-	// A pixel's ray r = ((u - cx) / fx, (v - cy) / fy, 1) in the camera meets the robot's ground
-	// z = 0 at depth Z = -h / (R r)_z (R, h: rotation and height of T_robot_cam), where its
-	// disparity is fx B / Z = -fx B (R r)_z / h: a plane in (u, v). A row's shift is the smaller
-	// of its two end columns' floor disparities less the margin (0 where that is not positive).
+	// The floor z = 0 as a disparity plane d = a c + b r + e (PlaneBasis, as SS's world planes); a
+	// row's shift is the smaller of its two end columns' floor disparities less the margin (0
+	// where that is not positive).
 	std::vector<double> shift(std::max(0, rig.height), 0.0);
-	const double h = rig.T_robot_cam.z();
-	if (!(h > 0) || !(rig.fx > 0) || !(rig.fy > 0) || !(rig.baseline_m > 0) || rig.width <= 0) return shift;
-	const auto R = rig.T_robot_cam.getRotationMatrix();
-	const double k = rig.fx * rig.baseline_m / h;
+	if (!(rig.T_robot_cam.z() > 0) || !(rig.fx > 0) || !(rig.fy > 0) || !(rig.baseline_m > 0) || rig.width <= 0) return shift;
+	WorldPlane floor;
+	floor.kind = PlaneKind::Horizontal, floor.nz = 1, floor.w = 0;
+	const auto d = PlaneBasis(rig).toDisparity(floor);
+	if (!d) return shift;
 	for (int v = 0; v < rig.height; ++v)
 	{
-		const double base = R(2, 1) * (v - rig.cy) / rig.fy + R(2, 2);
-		const double d0 = -k * (R(2, 0) * (0 - rig.cx) / rig.fx + base), d1 = -k * (R(2, 0) * (rig.width - 1 - rig.cx) / rig.fx + base);
-		const double d = std::min(d0, d1) - margin_px;
-		if (d > 0) shift[v] = std::min(d, rig.width - 2.0);
+		const double dv = std::min(d->at(0, v), d->at(rig.width - 1, v)) - margin_px;
+		if (dv > 0) shift[v] = std::min(dv, rig.width - 2.0);
 	}
 	return shift;
 }
@@ -143,10 +142,7 @@ void CorrelationStereo::setGroundShift(const StereoRig& rig)
 	row_shift_ = groundRowShifts(rig, p_.ground_shift_margin_px);
 	if (std::all_of(row_shift_.begin(), row_shift_.end(), [](double s) { return s == 0; })) row_shift_.clear();
 	if (!coarse_) return;
-	StereoRig half = rig;
-	half.width = (rig.width + 1) / 2, half.height = (rig.height + 1) / 2;
-	half.fx = rig.fx / 2, half.fy = rig.fy / 2, half.cx = (rig.cx - 0.5) / 2, half.cy = (rig.cy - 0.5) / 2;
-	coarse_->setGroundShift(half);
+	coarse_->setGroundShift(rig.resized((rig.width + 1) / 2, (rig.height + 1) / 2, 0.5, 0.5));  // the pyrDown level
 }
 
 void CorrelationStereo::shiftRightRows()

@@ -236,10 +236,7 @@ void StereoRectifier::scaleDown(RectifiedStereoPair& pair, int width)
 	cv::resize(pair.left, l, size, 0, 0, cv::INTER_AREA);
 	cv::resize(pair.right, r, size, 0, 0, cv::INTER_AREA);
 	pair.left = l, pair.right = r;
-	auto& g = pair.rig;
-	g.fx *= sx, g.cx = (g.cx + 0.5) * sx - 0.5;
-	g.fy *= sy, g.cy = (g.cy + 0.5) * sy - 0.5;
-	g.width = size.width, g.height = size.height;
+	pair.rig = pair.rig.resized(size.width, size.height, sx, sy);
 	pair.scale = s;
 }
 

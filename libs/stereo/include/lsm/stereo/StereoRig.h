@@ -25,6 +25,16 @@ struct StereoRig
 	double depthFromDisparity(double d) const { return fx * baseline_m / d; }
 	/** Disparity [px] of depth Z [m] (> 0). */
 	double disparityFromDepth(double z) const { return fx * baseline_m / z; }
+	/** The same cameras with the images resized to `w` x `h` by the factors sx, sy (pixel centres:
+	 * x' + 0.5 = (x + 0.5) sx): intrinsics scaled, baseline and mounting kept. */
+	StereoRig resized(int w, int h, double sx, double sy) const
+	{
+		StereoRig g = *this;
+		g.fx *= sx, g.cx = (cx + 0.5) * sx - 0.5;
+		g.fy *= sy, g.cy = (cy + 0.5) * sy - 0.5;
+		g.width = w, g.height = h;
+		return g;
+	}
 };
 
 }  // namespace lsm::stereo
